@@ -1,0 +1,64 @@
+# Jupyter Book 1.x configuration (Sphinx). Build: jupyter-book build . -W
+title: "drilltutor: stick-slip of a drilling pipe under a PI controller"
+author: drilltutor developers
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns:
+  - .venv
+  - "**/.venv"
+  - _build
+  - "**/_build"
+  - src
+  - tests
+  - .pytest_cache
+  - "**/.pytest_cache"
+  - "**/.ipynb_checkpoints"
+  - tools
+  - benchmarks
+  - README.md
+  - .ci
+  - book/_ext
+  - book/_vendor
+
+execute:
+  # Notebooks are stored with their outputs and widget state; CI re-executes them with nbval.
+  execute_notebooks: "off"
+
+parse:
+  myst_enable_extensions:
+    - dollarmath
+    - amsmath
+    - colon_fence
+    - deflist
+
+html:
+  use_repository_button: false
+  use_issues_button: false
+  use_edit_page_button: false
+  use_download_button: false
+  home_page_in_navbar: true
+
+launch_buttons:
+  notebook_interface: jupyterlab
+  binderhub_url: ""
+  colab_url: ""
+  thebe: false
+
+sphinx:
+  local_extensions:
+    drilltutor_sphinx: book/_ext
+  config:
+    html_context:
+      default_mode: light
+    # Everything the page needs is served from the build: no CDN (see tools/vendor).
+    html_static_path: ["book/_vendor"]
+    mathjax_path: "mathjax/tex-chtml.js"
+    nb_ipywidgets_js:
+      "widgets/require.js": {}
+      "widgets/embed-amd.js": {}
+    html_theme_options:
+      use_download_button: false
+      use_fullscreen_button: false
+    suppress_warnings: ["mystnb.unknown_mime_type"]
+    nb_merge_streams: true

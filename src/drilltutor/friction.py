@@ -1,0 +1,181 @@
+"""Bit-rock friction torque eq:torque and the sector conditions of lem:sectorsConditions.
+
+``T(theta) = T_l(theta) + T_nl(theta)`` with ``T_l = c_b theta`` and
+``T_nl(theta) = T_sb (mu_cb + (mu_sb - mu_cb) exp(-gamma_b |theta|)) sign(theta)``.
+
+At ``theta = 0`` the law is set-valued (Filippov / Karnopp): while the bit is stuck the
+friction takes whatever value in ``[-T_sb mu_sb, T_sb mu_sb]`` holds it at rest.
+:func:`T_nl` returns the single-valued ``sign(0) = 0`` convention of the paper's
+footnote scheme; :func:`stick_torque` returns the set-valued selection.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .parameters import FrictionParameters, check_finite
+
+__all__ = [
+    "T",
+    "T_l",
+    "T_nl",
+    "T0",
+    "T_min",
+    "T_max",
+    "static_bound",
+    "stick_torque",
+    "sector_upper",
+    "sector_lower",
+    "sector_sign",
+    "sector_conditions",
+]
+
+
+def _fp(friction: FrictionParameters | None) -> FrictionParameters:
+    if friction is None:
+        return FrictionParameters()
+    if not isinstance(friction, FrictionParameters):
+        raise TypeError("friction must be a FrictionParameters instance")
+    return friction
+
+
+def _array(theta: ArrayLike, name: str = "theta") -> NDArray[np.float64]:
+    arr = np.asarray(theta, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite")
+    return arr
+
+
+def T_l(theta: ArrayLike, friction: FrictionParameters | None = None) -> NDArray[np.float64]:
+    """Linear (viscous) part ``c_b theta`` of eq:torque."""
+    fp = _fp(friction)
+    return fp.c_b * _array(theta)
+
+
+def T_nl(theta: ArrayLike, friction: FrictionParameters | None = None) -> NDArray[np.float64]:
+    """Nonlinear part of eq:torque, with ``sign(0) = 0``."""
+    fp = _fp(friction)
+    th = _array(theta)
+    mag = fp.T_sb * (fp.mu_cb + (fp.mu_sb - fp.mu_cb) * np.exp(-fp.gamma_b * np.abs(th)))
+    return mag * np.sign(th)
+
+
+def T(theta: ArrayLike, friction: FrictionParameters | None = None) -> NDArray[np.float64]:
+    """Full friction torque ``T = T_l + T_nl`` of eq:torque (``sign(0) = 0``)."""
+    return T_l(theta, friction) + T_nl(theta, friction)
+
+
+def T0(omega0: float, friction: FrictionParameters | None = None) -> float:
+    """Equilibrium torque ``T_0 = T_nl(Omega_0)`` of eq:torqueLin."""
+    omega0 = check_finite("omega0", omega0)
+    return float(T_nl(omega0, friction))
+
+
+def T_min(friction: FrictionParameters | None = None) -> float:
+    """``inf |T_nl(theta)|`` over ``theta != 0``: ``T_sb min(mu_cb, mu_sb)``."""
+    return _fp(friction).T_min
+
+
+def T_max(friction: FrictionParameters | None = None) -> float:
+    """``sup |T_nl(theta)|``: ``T_sb max(mu_cb, mu_sb)``."""
+    return _fp(friction).T_max
+
+
+def static_bound(friction: FrictionParameters | None = None) -> float:
+    """Largest torque the rock can hold while stuck: ``T_sb mu_sb``."""
+    fp = _fp(friction)
+    return fp.T_sb * fp.mu_sb
+
+
+def stick_torque(
+    driving: ArrayLike, friction: FrictionParameters | None = None
+) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Set-valued friction at ``theta = 0``.
+
+    Parameters
+    ----------
+    driving
+        The torque the rest of the system applies to the stuck bit (the friction must
+        balance it).
+
+    Returns
+    -------
+    torque, stuck
+        ``torque`` is ``driving`` where ``|driving| <= T_sb mu_sb`` (the bit stays stuck,
+        ``stuck`` is True) and ``T_sb mu_sb sign(driving)`` elsewhere (break-away).
+    """
+    bound = static_bound(friction)
+    d = _array(driving, "driving")
+    stuck = np.abs(d) <= bound
+    torque = np.where(stuck, d, bound * np.sign(d))
+    return torque, stuck
+
+
+def _sector_args(z1_tilde: ArrayLike, omega0: float, tnl: ArrayLike | None, fp):
+    theta = _array(z1_tilde, "z1_tilde") + check_finite("omega0", omega0)
+    value = T_nl(theta, fp) if tnl is None else _array(tnl, "tnl")
+    return theta, value
+
+
+def sector_upper(
+    z1_tilde: ArrayLike,
+    omega0: float,
+    friction: FrictionParameters | None = None,
+    *,
+    tnl: ArrayLike | None = None,
+    t_max: float | None = None,
+) -> NDArray[np.float64]:
+    """First condition of eq:sectorsConditions as a residual ``T_nl^2 - T_max^2`` (<= 0 holds).
+
+    ``tnl`` overrides the torque value (e.g. the set-valued torque of a stick phase).
+    """
+    fp = _fp(friction)
+    _, value = _sector_args(z1_tilde, omega0, tnl, fp)
+    bound = fp.T_max if t_max is None else check_finite("t_max", t_max)
+    return value**2 - bound**2
+
+
+def sector_lower(
+    z1_tilde: ArrayLike,
+    omega0: float,
+    friction: FrictionParameters | None = None,
+    *,
+    tnl: ArrayLike | None = None,
+    t_min: float | None = None,
+) -> NDArray[np.float64]:
+    """Second condition of eq:sectorsConditions as a residual ``T_min^2 - T_nl^2`` (<= 0 holds)."""
+    fp = _fp(friction)
+    _, value = _sector_args(z1_tilde, omega0, tnl, fp)
+    bound = fp.T_min if t_min is None else check_finite("t_min", t_min)
+    return bound**2 - value**2
+
+
+def sector_sign(
+    z1_tilde: ArrayLike,
+    omega0: float,
+    friction: FrictionParameters | None = None,
+    *,
+    tnl: ArrayLike | None = None,
+) -> NDArray[np.float64]:
+    """Third condition of eq:sectorsConditions as a residual ``-2 theta T_nl(theta)`` (<= 0)."""
+    fp = _fp(friction)
+    theta, value = _sector_args(z1_tilde, omega0, tnl, fp)
+    return -2.0 * theta * value
+
+
+def sector_conditions(
+    z1_tilde: ArrayLike,
+    omega0: float,
+    friction: FrictionParameters | None = None,
+    *,
+    tnl: ArrayLike | None = None,
+    t_min: float | None = None,
+    t_max: float | None = None,
+) -> dict[str, NDArray[np.bool_]]:
+    """Boolean masks telling where each condition of lem:sectorsConditions holds."""
+    return {
+        "upper": sector_upper(z1_tilde, omega0, friction, tnl=tnl, t_max=t_max) <= 0,
+        "lower": sector_lower(z1_tilde, omega0, friction, tnl=tnl, t_min=t_min) <= 0,
+        "sign": sector_sign(z1_tilde, omega0, friction, tnl=tnl) <= 0,
+    }

@@ -1,0 +1,145 @@
+"""Fast numpy builders for the shifted Legendre family and the matrices of lem:Chi_k.
+
+Conventions (the Appendix, sec:bessel):
+
+* ``L_k(x) = P_k(2 x - 1)`` on ``[0, 1]``, ``L_k(1) = 1``, ``L_k(0) = (-1)^k``,
+  ``||L_k||^2 = 1 / (2 k + 1)`` (orthogonal, not orthonormal despite the Appendix's word).
+* Derivative rule, orientation stated: ``d/dx L_k = sum_j ell[k, j] L_j`` with
+  ``ell[k, j] = (2 j + 1) (1 - (-1)^(j + k))`` for ``j < k`` and 0 otherwise (row ``k``
+  is the polynomial being differentiated).  The Appendix prints ``sum_j ell_{j,k} L_j``,
+  which with the printed definition of ``ell_{k,j}`` sums the transpose (errata).
+* lem:Chi_k, derived from eq:chi_t: ``d/dt X = one_N chi(1) - onebar_N chi(0) - L_N X`` with
+  ``X = [X_0; ...; X_N]`` (2-vectors stacked), ``one_N = [Lambda; ...; Lambda]``,
+  ``onebar_N = [Lambda; -Lambda; ...; (-1)^N Lambda]`` and
+  ``L_N[k, j] = ell[k, j] Lambda + delta_kj (gamma_t / 2) [[1, 1], [1, 1]]``.
+  The printed eq:defTheo has ``- gamma_t / 2`` (sign slip, errata).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = [
+    "check_order",
+    "shifted_legendre",
+    "shifted_legendre_all",
+    "ell_matrix",
+    "lambda_matrix",
+    "one_N",
+    "onebar_N",
+    "L_N",
+    "lemma_matrices",
+    "gauss_nodes",
+    "project",
+]
+
+
+def check_order(N: int, name: str = "N") -> int:
+    """Validate a projection order: a non-negative integer."""
+    if isinstance(N, bool) or not isinstance(N, numbers.Integral):
+        raise TypeError(f"{name} must be a non-negative integer, got {N!r}")
+    if N < 0:
+        raise ValueError(f"{name} must be >= 0, got {N}")
+    return int(N)
+
+
+def _check_real(name: str, value: float, *, nonneg: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number, got {value!r}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value}")
+    if nonneg and value < 0:
+        raise ValueError(f"{name} must be >= 0, got {value}")
+    return value
+
+
+def shifted_legendre_all(N: int, x: ArrayLike) -> NDArray[np.float64]:
+    """Values ``L_0(x), ..., L_N(x)`` by the three-term recurrence (stable for large k).
+
+    Returns an array of shape ``(N + 1,) + x.shape``.
+    """
+    N = check_order(N)
+    y = 2.0 * np.asarray(x, dtype=float) - 1.0
+    out = np.empty((N + 1,) + y.shape)
+    out[0] = 1.0
+    if N >= 1:
+        out[1] = y
+    for n in range(1, N):
+        out[n + 1] = ((2 * n + 1) * y * out[n] - n * out[n - 1]) / (n + 1)
+    return out
+
+
+def shifted_legendre(k: int, x: ArrayLike) -> NDArray[np.float64]:
+    """``L_k(x) = P_k(2 x - 1)``, evaluated by recurrence."""
+    k = check_order(k, "k")
+    return shifted_legendre_all(k, x)[k]
+
+
+def ell_matrix(N: int) -> NDArray[np.float64]:
+    """``ell[k, j]`` with ``d/dx L_k = sum_j ell[k, j] L_j`` (strictly lower triangular)."""
+    N = check_order(N)
+    k = np.arange(N + 1)[:, None]
+    j = np.arange(N + 1)[None, :]
+    return np.where(j < k, (2 * j + 1) * (1 - (-1.0) ** (j + k)), 0.0)
+
+
+def lambda_matrix(c: float) -> NDArray[np.float64]:
+    """``Lambda = diag(c, -c)`` of eq:defTheo."""
+    c = _check_real("c", c)
+    return np.diag([c, -c])
+
+
+def one_N(N: int, c: float) -> NDArray[np.float64]:
+    """``one_N = [Lambda; ...; Lambda]``, shape ``(2 (N + 1), 2)``."""
+    N = check_order(N)
+    return np.tile(lambda_matrix(c), (N + 1, 1))
+
+
+def onebar_N(N: int, c: float) -> NDArray[np.float64]:
+    """``onebar_N = [Lambda; -Lambda; ...; (-1)^N Lambda]`` (uses ``L_k(0) = (-1)^k``)."""
+    N = check_order(N)
+    signs = (-1.0) ** np.arange(N + 1)
+    return np.kron(signs[:, None], lambda_matrix(c))
+
+
+def L_N(N: int, c: float, gamma_t: float) -> NDArray[np.float64]:
+    """``L_N`` of lem:Chi_k, derived orientation and sign (see module docstring)."""
+    N = check_order(N)
+    gamma_t = _check_real("gamma_t", gamma_t, nonneg=True)
+    ones = np.ones((2, 2))
+    return np.kron(ell_matrix(N), lambda_matrix(c)) + np.kron(np.eye(N + 1), 0.5 * gamma_t * ones)
+
+
+def lemma_matrices(
+    N: int, c: float, gamma_t: float
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """``(one_N, onebar_N, L_N)`` with ``dX/dt = one_N chi(1) - onebar_N chi(0) - L_N X``."""
+    return one_N(N, c), onebar_N(N, c), L_N(N, c, gamma_t)
+
+
+def gauss_nodes(n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Gauss-Legendre nodes and weights on ``[0, 1]`` (exact for degree ``2 n - 1``)."""
+    if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
+        raise ValueError(f"n must be an integer >= 1, got {n!r}")
+    y, w = np.polynomial.legendre.leggauss(int(n))
+    return 0.5 * (y + 1.0), 0.5 * w
+
+
+def project(values: ArrayLike, weights: ArrayLike, nodes: ArrayLike, N: int) -> NDArray:
+    """Projection coefficients ``X_k = int_0^1 f(x) L_k(x) dx`` by quadrature.
+
+    ``values`` has shape ``(n_nodes,)`` or ``(n_nodes, m)``; the result has shape
+    ``(N + 1,)`` or ``(N + 1, m)``.
+    """
+    N = check_order(N)
+    basis = shifted_legendre_all(N, nodes)  # (N+1, n)
+    f = np.asarray(values, dtype=float)
+    w = np.asarray(weights, dtype=float)
+    if f.ndim == 1:
+        return basis @ (w * f)
+    return basis @ (w[:, None] * f)

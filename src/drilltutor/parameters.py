@@ -1,0 +1,270 @@
+"""Parameter sets of the paper and the normalisation of the distributed model.
+
+Three frozen dataclasses hold the printed tables:
+
+* :class:`LumpedParameters` -- tab:lumpedMassModel (two-inertia model),
+* :class:`PhysicalParameters` -- tab:parameters (distributed model, SI units),
+* :class:`FrictionParameters` -- the bit-rock law eq:torque (bottom of tab:lumpedMassModel).
+
+:func:`normalize` turns physical values into the normalised parameters of
+tab:normParameters (x -> x / L).  Two conventions exist:
+
+``"paper"``
+    The printed expressions: ``g_tilde = g / (G J)`` and ``h_tilde = h / (E Gamma)``.
+    Every number of the paper uses this convention, so it is the default.
+``"consistent"``
+    The normalisation derived from eq:topCondition under ``phi(x, t) = Phi(x L, t)``:
+    ``Phi_X = phi_x / L`` turns ``G J Phi_X(0) = g Phi_t(0) - u1`` into
+    ``phi_x(0) = (g L / (G J)) phi_t(0) - (L / (G J)) u1``, so ``g_tilde = g L / (G J)``
+    and ``u1_tilde = L u1 / (G J)`` (same for ``h``).  The bottom conditions
+    eq:bottomCondition give ``alpha1 = G J / (L I_B)`` and ``alpha2 = 1 / I_B`` in both
+    conventions.  The book's errata page records the factor ``L``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+from typing import Literal
+
+Convention = Literal["paper", "consistent"]
+CONVENTIONS: tuple[str, ...] = ("paper", "consistent")
+
+
+def _check_positive(name: str, value: float, *, allow_zero: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value}")
+    if allow_zero and value < 0:
+        raise ValueError(f"{name} must be >= 0, got {value}")
+    if not allow_zero and value <= 0:
+        raise ValueError(f"{name} must be > 0, got {value}")
+    return value
+
+
+def check_finite(name: str, value: float) -> float:
+    """Return ``float(value)`` or raise a ``TypeError``/``ValueError`` naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise TypeError(f"{name} must be a real number, got {type(value).__name__}")
+    value = float(value)
+    if not math.isfinite(value):
+        raise ValueError(f"{name} must be finite, got {value}")
+    return value
+
+
+def check_gains(kp: float, ki: float, *, need_equilibrium: bool = True) -> tuple[float, float]:
+    """Validate PI gains (eq:controller).
+
+    ``kp`` must be finite and ``>= 0``; ``ki`` finite, and ``!= 0`` when an equilibrium
+    is needed (lem:equilibirum assumes ``ki != 0``).
+    """
+    kp = _check_positive("kp", kp, allow_zero=True)
+    ki = check_finite("ki", ki)
+    if need_equilibrium and ki == 0.0:
+        raise ValueError("ki must be nonzero: lem:equilibirum needs ki != 0 for an equilibrium")
+    return kp, ki
+
+
+@dataclass(frozen=True)
+class LumpedParameters:
+    """Two-inertia lumped model, tab:lumpedMassModel (SI units)."""
+
+    I_r: float = 2122.0  # rotary table and drive inertia [kg m^2]
+    I_b: float = 374.0  # bit and drill-string inertia [kg m^2]
+    k: float = 1111.0  # drill-string stiffness [N m / rad]
+    lambda_r: float = 425.0  # coupled damping at top [N m s / rad]
+    lambda_b: float = 23.2  # coupled damping at bottom [N m s / rad]
+    d_r: float = 425.0  # rotary table damping [N m s / rad]
+    d_b: float = 50.0  # bit damping [N m s / rad]
+
+    def __post_init__(self) -> None:
+        for name, value in asdict(self).items():
+            _check_positive(name, value, allow_zero=name.startswith(("lambda", "d_")))
+
+
+@dataclass(frozen=True)
+class FrictionParameters:
+    """Bit-rock friction law eq:torque, bottom half of tab:lumpedMassModel."""
+
+    c_b: float = 0.03  # bottom (viscous) damping constant [N m s / rad]
+    T_sb: float = 15145.0  # static / friction torque [N m]
+    mu_cb: float = 0.5  # Coulomb friction coefficient
+    mu_sb: float = 0.8  # static friction coefficient
+    gamma_b: float = 0.9  # velocity decrease rate [s / rad]
+
+    def __post_init__(self) -> None:
+        _check_positive("c_b", self.c_b, allow_zero=True)
+        _check_positive("T_sb", self.T_sb)
+        _check_positive("mu_cb", self.mu_cb)
+        _check_positive("mu_sb", self.mu_sb)
+        _check_positive("gamma_b", self.gamma_b, allow_zero=True)
+
+    @property
+    def T_min(self) -> float:
+        """Infimum of ``|T_nl|`` away from 0: ``T_sb min(mu_cb, mu_sb)``."""
+        return self.T_sb * min(self.mu_cb, self.mu_sb)
+
+    @property
+    def T_max(self) -> float:
+        """Supremum of ``|T_nl|``: ``T_sb max(mu_cb, mu_sb)`` (also the static bound)."""
+        return self.T_sb * max(self.mu_cb, self.mu_sb)
+
+
+@dataclass(frozen=True)
+class PhysicalParameters:
+    """Distributed model, tab:parameters (SI units), with the friction law attached."""
+
+    L: float = 2000.0  # pipe length [m]
+    G: float = 79.3e9  # shear modulus [N / m^2]
+    E: float = 200e9  # Young modulus [N / m^2]
+    Gamma: float = 35e-4  # drill-string cross-section [m^2] (printed unit m^4)
+    J: float = 1.19e-5  # second moment of inertia [m^4]
+    I_B: float = 89.0  # bottom-hole lumped inertia [kg m^2]
+    M_B: float = 40000.0  # bottom-hole mass [kg]
+    rho: float = 8000.0  # density [kg / m^3]
+    g: float = 2000.0  # top angular-momentum damping [N m s / rad]
+    h: float = 200.0  # top axial viscous friction [kg / s]
+    gamma_a: float = 0.69  # distributed axial damping [1 / s]
+    gamma_t: float = 0.27  # distributed torsional damping [1 / s]
+    delta: float = 1.0  # weight-on-bit coefficient [1 / m]
+    friction: FrictionParameters = field(default_factory=FrictionParameters)
+
+    def __post_init__(self) -> None:
+        for name, value in asdict(self).items():
+            if name == "friction":
+                continue
+            _check_positive(name, value, allow_zero=name in ("gamma_a", "gamma_t", "g", "h"))
+        if not isinstance(self.friction, FrictionParameters):
+            raise TypeError("friction must be a FrictionParameters instance")
+
+
+@dataclass(frozen=True)
+class NormalizedParameters:
+    """Normalised parameters of tab:normParameters (x in [0, 1]), and those of eq:problemLin.
+
+    ``c_t`` and ``c_a`` are the normalised wave speeds ``c_tilde``; ``g`` and ``h`` are
+    ``g_tilde`` and ``h_tilde``; ``u_scale`` is the factor with ``u1_tilde = u_scale * u1``.
+    """
+
+    c_t: float
+    c_a: float
+    alpha1: float
+    beta1: float
+    alpha2: float
+    beta2: float
+    g: float
+    h: float
+    gamma_t: float
+    gamma_a: float
+    c_b: float
+    I_B: float
+    u_scale: float
+    u2_scale: float
+    convention: str
+    friction: FrictionParameters
+
+    @property
+    def c(self) -> float:
+        """The paper's shorthand ``c = c_tilde_t`` (eq:problemLin)."""
+        return self.c_t
+
+    def as_dict(self) -> dict[str, float | str]:
+        """Plain dictionary (friction flattened), JSON serialisable."""
+        out: dict[str, float | str] = {}
+        for key, value in asdict(self).items():
+            if key == "friction":
+                continue
+            out[key] = value
+        for key, value in asdict(self.friction).items():
+            out[key] = float(value)
+        return out
+
+
+def normalize(
+    physical: PhysicalParameters | None = None, convention: Convention = "paper"
+) -> NormalizedParameters:
+    """Compute every entry of tab:normParameters from the physical values.
+
+    Parameters
+    ----------
+    physical
+        Physical parameter set (tab:parameters); defaults to the printed values.
+    convention
+        ``"paper"`` (the printed expressions, default) or ``"consistent"`` (derived from
+        eq:topCondition under ``x -> x / L``; differs by a factor ``L`` in ``g`` and ``h``).
+
+    Returns
+    -------
+    NormalizedParameters
+    """
+    if physical is None:
+        physical = PhysicalParameters()
+    if not isinstance(physical, PhysicalParameters):
+        raise TypeError("physical must be a PhysicalParameters instance")
+    if convention not in CONVENTIONS:
+        raise ValueError(f"convention must be one of {CONVENTIONS}, got {convention!r}")
+    p = physical
+    GJ = p.G * p.J
+    EG = p.E * p.Gamma
+    length_factor = p.L if convention == "consistent" else 1.0
+    return NormalizedParameters(
+        c_t=math.sqrt(p.G / p.rho) / p.L,
+        c_a=math.sqrt(p.E / p.rho) / p.L,
+        alpha1=GJ / (p.L * p.I_B),
+        beta1=EG / (p.L * p.M_B),
+        alpha2=1.0 / p.I_B,
+        beta2=p.delta / p.M_B,
+        g=p.g * length_factor / GJ,
+        h=p.h * length_factor / EG,
+        gamma_t=p.gamma_t,
+        gamma_a=p.gamma_a,
+        c_b=p.friction.c_b,
+        I_B=p.I_B,
+        u_scale=length_factor / GJ,
+        u2_scale=length_factor / EG,
+        convention=convention,
+        friction=p.friction,
+    )
+
+
+def _as_normalized(params: NormalizedParameters | None) -> NormalizedParameters:
+    if params is None:
+        return normalize()
+    if not isinstance(params, NormalizedParameters):
+        raise TypeError("params must be NormalizedParameters (see drilltutor.normalize)")
+    return params
+
+
+def mu_max(params: NormalizedParameters | None = None, kp: float = 1e-3) -> float:
+    """Maximum decay rate allowed by the neutral structure, eq:alphamax.
+
+    ``mu_max = (c / 2) log |(1 + c (g + kp)) / (1 - c (g + kp))|``.  Returns ``inf`` when
+    ``c (g + kp) = 1`` (the reflection at the top vanishes).
+    """
+    params = _as_normalized(params)
+    kp = check_finite("kp", kp)
+    c = params.c
+    a = c * (params.g + kp)
+    if a == 1.0:
+        return math.inf
+    return 0.5 * c * math.log(abs((1.0 + a) / (1.0 - a)))
+
+
+def kp_delay_bound(params: NormalizedParameters | None = None) -> float:
+    """Largest ``kp`` robust to small delays in the loop (sec:kp, Hale & Verduyn Lunel).
+
+    ``kp <= (|1 + c g| - |1 - c g|) / (2 c)``, which equals ``g`` when ``c g < 1``.
+    """
+    params = _as_normalized(params)
+    c, g = params.c, params.g
+    return (abs(1.0 + c * g) - abs(1.0 - c * g)) / (2.0 * c)
+
+
+def delay_robust(params: NormalizedParameters | None, kp: float) -> bool:
+    """Hale's condition ``|1 - c g| / |1 + c g| + 2 |c kp| / |1 + c g| < 1`` (sec:kp)."""
+    params = _as_normalized(params)
+    kp = check_finite("kp", kp)
+    c, g = params.c, params.g
+    return abs(1 - c * g) / abs(1 + c * g) + 2 * abs(c * kp) / abs(1 + c * g) < 1.0

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The two set-up commands of the README:
+#   bash tools/dev.sh book   -> environment + install + build the rendered book into _build/html
+#   bash tools/dev.sh test   -> environment + install + every test (ruff, unit, nbval, browser)
+# Both work on a fresh machine with Python >= 3.11 and the package registries.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/.." && pwd)"
+cd "$root"
+PY="${PYTHON:-python3}"
+VENV="$root/.venv"
+
+setup_env() {  # $1 = pip extra
+  if [ ! -x "$VENV/bin/python" ]; then
+    "$PY" -m venv "$VENV"
+  fi
+  "$VENV/bin/python" -m pip install --quiet --upgrade pip
+  "$VENV/bin/python" -m pip install --quiet -e ".[$1]"
+  bash tools/vendor.sh
+}
+
+build_book() {
+  rm -rf _build/html
+  "$VENV/bin/jupyter-book" build . -W --keep-going
+}
+
+ensure_chromium() {
+  if ! command -v chromium >/dev/null 2>&1; then
+    echo "installing Debian's chromium for the browser test"
+    if [ "$(id -u)" = 0 ]; then SUDO=""; else SUDO="sudo"; fi
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq chromium >/dev/null
+  fi
+}
+
+case "${1:-}" in
+  book)
+    setup_env book
+    build_book
+    echo "book built: $root/_build/html/index.html"
+    ;;
+  test)
+    setup_env test
+    ensure_chromium
+    "$VENV/bin/ruff" check src tests benchmarks book
+    # unit tests, then every chapter notebook re-executed (nbval), then the built book in Chromium
+    "$VENV/bin/pytest" -q tests -m "not browser"
+    "$VENV/bin/pytest" -q --nbval-lax --sanitize-with tests/nbval_sanitize.cfg book
+    "$VENV/bin/pytest" -q tests -m browser
+    ;;
+  *)
+    echo "usage: bash tools/dev.sh book|test" >&2
+    exit 2
+    ;;
+esac
