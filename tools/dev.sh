@@ -42,9 +42,12 @@ case "${1:-}" in
     setup_env test
     ensure_chromium
     "$VENV/bin/ruff" check src tests benchmarks book
+    # one BLAS thread per worker: the tests run on two processes of a 2-core machine
+    export OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
     # unit tests, then every chapter notebook re-executed (nbval), then the built book in Chromium
-    "$VENV/bin/pytest" -q tests -m "not browser"
-    "$VENV/bin/pytest" -q --nbval-lax --sanitize-with tests/nbval_sanitize.cfg book
+    "$VENV/bin/pytest" -q -n 2 tests -m "not browser"
+    "$VENV/bin/pytest" -q -n 2 --dist loadfile --nbval-lax \
+      --sanitize-with tests/nbval_sanitize.cfg book
     "$VENV/bin/pytest" -q tests -m browser
     ;;
   *)
