@@ -1,0 +1,146 @@
+"""Figures for the Legendre chapter (sec:bessel, lemma:bessel, lem:Chi_k)."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.ticker import NullFormatter
+
+from ..legendre import check_order, shifted_legendre_all
+from ..legendre.verify import (
+    bessel_gaps,
+    legendre_coefficients_numeric,
+    lemma_residual_along,
+    lemma_residual_pde,
+    modal_solution,
+    named_test_function,
+)
+
+__all__ = [
+    "plot_legendre_family",
+    "plot_projection",
+    "plot_lemma_residuals",
+    "plot_lemma_convergence",
+]
+
+_SOURCE_STYLE = {
+    "numeric": ("derived (drilltutor)", "C0", "o"),
+    "defTheo": ("printed eq:defTheo", "C3", "s"),
+    "appendix": ("printed, Appendix index order", "C1", "^"),
+}
+
+
+def plot_legendre_family(N: int = 5, n_points: int = 401) -> Figure:
+    """``L_0, ..., L_N`` on ``[0, 1]`` with their boundary values ``(-1)^k`` and ``1``."""
+    N = check_order(N)
+    xs = np.linspace(0.0, 1.0, n_points)
+    L = shifted_legendre_all(N, xs)
+    fig = Figure(figsize=(6.4, 3.6))
+    ax = fig.add_subplot()
+    for k in range(N + 1):
+        ax.plot(xs, L[k], label=f"$\\mathcal{{L}}_{k}$")
+    ax.axhline(0.0, color="0.7", lw=0.8)
+    ax.set_xlabel("$x$")
+    ax.set_title(f"Shifted Legendre polynomials, $k \\leq {N}$")
+    ax.legend(ncol=min(N + 1, 4), fontsize="small", loc="lower right")
+    return fig
+
+
+def plot_projection(name: str = "step", N: int = 5, N_max: int = 40) -> Figure:
+    """A test function, its projection ``sum_k (2k+1) X_k L_k`` and the Bessel gap vs ``N``.
+
+    The gap of lemma:bessel is drawn on a log scale; values at rounding level (``<= 1e-15``
+    relative to ``int f^2``) are drawn at that floor and marked.
+    """
+    f = named_test_function(name)
+    N = check_order(N)
+    N_max = check_order(N_max, "N_max")
+    if N > N_max:
+        raise ValueError(f"N must be <= N_max = {N_max}, got {N}")
+    X, norm2 = legendre_coefficients_numeric(f, N)
+    xs = np.linspace(0.0, 1.0, 801)
+    k = np.arange(N + 1)
+    proj = ((2 * k + 1) * X) @ shifted_legendre_all(N, xs)
+    gaps = bessel_gaps(f, N_max)
+    floor = 1e-15 * max(norm2, 1e-300)
+    shown = np.maximum(gaps, floor)
+
+    fig = Figure(figsize=(10, 3.8))
+    ax1, ax2 = fig.subplots(1, 2)
+    ax1.plot(xs, f(xs), color="k", lw=1.5, label="$f$")
+    ax1.plot(xs, proj, color="C0", lw=1.5, label=f"projection, $N = {N}$")
+    ax1.set_xlabel("$x$")
+    ax1.set_title(f"{f.name}: Legendre projection")
+    ax1.legend(fontsize="small")
+
+    Ns = np.arange(N_max + 1)
+    ax2.semilogy(Ns, shown, "-", color="C0", lw=1, label="Bessel gap")
+    at_floor = gaps <= floor
+    if np.any(at_floor):
+        ax2.semilogy(Ns[at_floor], shown[at_floor], "x", color="0.5", label="rounding level")
+    value = "rounding level" if at_floor[N] else f"{gaps[N]:.3g}"
+    ax2.semilogy([N], [shown[N]], "o", color="C3", ms=8, label=f"$N = {N}$: {value}")
+    ax2.set_xlabel("$N$")
+    ax2.set_title(r"$\int f^2 - \sum_{k \leq N} (2k+1) X_k^2$")
+    ax2.legend(fontsize="small")
+    fig.tight_layout()
+    return fig
+
+
+def plot_lemma_residuals(
+    N_values: Sequence[int] = tuple(range(9)),
+    c: float = 1.5742,
+    gamma_t: float = 0.27,
+    seed: int = 0,
+    sources: Sequence[str] = ("numeric", "defTheo", "appendix"),
+) -> Figure:
+    """Relative residual of eq:deriv on a random PDE state (check (a)) for each matrix source."""
+    Ns = [check_order(n) for n in N_values]
+    fig = Figure(figsize=(6.4, 3.8))
+    ax = fig.add_subplot()
+    for src in sources:
+        label, color, marker = _SOURCE_STYLE[src]
+        res = [lemma_residual_pde(n, c, gamma_t, rng=seed, source=src).residual for n in Ns]
+        ax.semilogy(Ns, np.maximum(res, 1e-17), marker=marker, color=color, label=label)
+    ax.axhline(1e-12, color="0.6", ls="--", lw=0.8, label="$10^{-12}$")
+    ax.set_xlabel("$N$")
+    ax.set_ylabel("relative residual")
+    ax.set_title(f"lem:Chi_k on a random state ($c = {c:.4g}$, $\\gamma_t = {gamma_t:.3g}$)")
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    return fig
+
+
+def plot_lemma_convergence(
+    c: float = 1.5742,
+    gamma_t: float = 0.27,
+    N: int = 4,
+    sizes: Sequence[int] = (21, 41, 81, 161, 321),
+    T: float = 0.6,
+) -> Figure:
+    """Check (c) on an exact damped solution: residual vs grid size (``n_x = n_t``)."""
+    N = check_order(N)
+    fig = Figure(figsize=(6.4, 3.8))
+    ax = fig.add_subplot()
+    s = np.asarray(sizes, dtype=float)
+    for src in ("numeric", "defTheo", "appendix"):
+        label, color, marker = _SOURCE_STYLE[src]
+        rel = []
+        for n in sizes:
+            xs = np.linspace(0.0, 1.0, n)
+            ts = np.linspace(0.0, T, n)
+            chi = modal_solution(xs, ts, c, gamma_t)
+            rel.append(lemma_residual_along(xs, ts, chi, N, c, gamma_t, source=src).relative)
+        ax.loglog(s, rel, marker=marker, color=color, label=label)
+        if src == "numeric":
+            ax.loglog(s, 2 * rel[0] * (s[0] / s) ** 2, "k:", lw=0.8, label="slope $-2$")
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.set_xticks(s, [str(int(n)) for n in s])
+    ax.set_xlabel("grid points $n_x = n_t$")
+    ax.set_ylabel("relative residual")
+    ax.set_title("finite-difference $dX/dt$ vs eq:deriv along an exact solution")
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    return fig
