@@ -16,10 +16,25 @@ Derived (not copied) -- see the book's errata page:
 Every expression function below accepts numpy arrays *or* cvxpy expressions for the
 decision variables ``P, S1, S2, R1, R2, Q`` (``S = diag(S1, S2)``, ``R = diag(R1, R2)``),
 so the identity tests and the LMI share one code path.
+
+:func:`lyapunov_identity` proves the matrices: for admissible polynomial states it compares
+the exact ``dV_N/dt + 2 mu V_N`` (from the PDE, Gauss quadrature) with
+``xi^T (c Theta_1 + He(D^T P F) + 2 mu F^T P F) xi - int chi^T (c R + (gamma_t/2) U(x)
+- 2 mu W(x)) chi``.
+
+Corollary 1 (coro:alpha).  The printed proof injects the *lower* bound eq:VNapprox
+``V_N >= xi^T F^T (P + S_N) F xi`` where an upper bound is needed, so eq:thetaMu is not
+proven (``form="printed"`` keeps it for comparison).  The identity above gives the rigorous
+form (``form="rigorous"``): ``Theta_N + 2 mu F^T P F < 0`` and
+``Gamma_x(mu) = c R + (gamma_t/2) U(x) - 2 mu W(x) - Q >= 0`` at ``x = 0, 1``.
+
+The LMI engine (:class:`Theorem1LMI`, :func:`stability`, :func:`decay_rate`,
+:func:`stability_map`) verifies every answer with numpy eigenvalues after the solve.
 """
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 from typing import Literal
 
@@ -401,6 +416,8 @@ class StabilityCertificate:
     S: tuple[float, float] | None
     R: tuple[float, float] | None
     Q: NDArray[np.float64] | None
+    theta_eigs: NDArray[np.float64] | None = None  # eigenvalues of (scaled) Theta_{N,mu}
+    P_plus_S_eigs: NDArray[np.float64] | None = None  # eigenvalues of (scaled) P + S_N
 
     @property
     def feasible(self) -> bool:
@@ -424,15 +441,60 @@ def _check_mu(mu: float) -> float:
     return mu
 
 
+def _scale(c: float, ki: float) -> float:
+    """``tau = 1 / max(1, c |ki|)``: the conditioning scale of ``z2`` (see Theorem1LMI)."""
+    return 1.0 / max(1.0, c * abs(ki))
+
+
+@dataclass(frozen=True)
+class _GainBasis:
+    """Gain-free pieces of the scaled ``G_N`` and ``D_N`` (affine in the gain monomials).
+
+    In the scaled coordinates ``xi' = T^{-1} xi`` (``z2 = tau z2'``):
+    ``G' = G0 + kappa E + a Ga`` with ``kappa = c ki tau``, ``a = c (g + kp)``, and
+    ``D' = T_Z^{-1} D T = D0 + kappa D_kappa + a D_a + rho D_rho`` with ``rho = 1 / tau``.
+    """
+
+    G0: NDArray[np.float64]
+    E: NDArray[np.float64]
+    Ga: NDArray[np.float64]
+    D0: NDArray[np.float64]
+    Dk: NDArray[np.float64]
+    Da: NDArray[np.float64]
+    Dr: NDArray[np.float64]
+
+
+def _gain_basis(m: Theorem1Matrices) -> _GainBasis:
+    nZ, nxi = m.n_Z, m.n_xi
+    G0 = np.zeros((2, nxi))
+    G0[:, nZ] = 1.0
+    E = np.zeros((2, nxi))
+    E[:, 1] = [1.0, -1.0]
+    Ga = np.zeros((2, nxi))
+    Ga[:, nZ] = [1.0, -1.0]
+    nX = 2 * (m.N + 1)
+    sel = np.zeros((nX, nxi))
+    sel[:, 2 : 2 + nX] = m.L_N
+    J0 = m.J_N.copy()
+    J0[1, nZ] = 0.0  # z2' = phi_t(0): becomes rho in the scaled coordinates
+    D0 = np.vstack([J0, m.one_N @ m.H_N - m.onebar_N @ G0 - sel])
+    Dk = np.vstack([np.zeros((2, nxi)), -m.onebar_N @ E])
+    Da = np.vstack([np.zeros((2, nxi)), -m.onebar_N @ Ga])
+    Dr = np.zeros((nZ, nxi))
+    Dr[1, nZ] = 1.0
+    return _GainBasis(G0, E, Ga, D0, Dk, Da, Dr)
+
+
 class Theorem1LMI:
-    """One compiled cvxpy problem for fixed ``(params, kp, ki, N, form)``; ``mu`` is a
-    ``cp.Parameter`` (DPP), so re-solving for another ``mu`` skips the canonicalisation.
+    """One compiled cvxpy problem for fixed ``(params, N, form)``.  ``mu`` *and the gains*
+    are ``cp.Parameter`` objects (DPP), so re-solving for another ``mu`` or another
+    ``(kp, ki)`` skips the canonicalisation (``solve(mu, kp=..., ki=...)``).
 
     Problem (homogeneous LMIs made strict by a common margin ``t`` and normalised)::
 
-        maximise t  s.t.  Theta_{N,mu} <= -t I,  P + S_N >= t I,  S >= t I,  Q >= t I,
+        maximise t  s.t.  Theta'_{N,mu} <= -t I,  P' + S_N >= t I,  S >= t I,  Q >= t I,
                           R >= 0,  Gamma_0(mu) >= t I,  Gamma_1(mu) >= t I,
-                          tr(P + S_N) + tr(S) + tr(R) + tr(Q) = 1.
+                          tr(P' + S_N) + tr(S) + tr(R) + tr(Q) = 1.
 
     The conditions of theo:StabLin (``mu = 0``) / coro:alpha are homogeneous, so a strict
     solution exists iff ``t* > 0`` (asking ``Gamma_x >= t I`` loses nothing: lower ``Q`` by
@@ -440,11 +502,12 @@ class Theorem1LMI:
     solution, so ``t* < 0`` when no strict solution exists) keeps every entry ``<= 1``
     and makes ``t`` a scale-aware (relative) margin.
 
-    Conditioning: ``z2`` enters ``chi(0)`` multiplied by ``c ki``, so ``Theta`` and
-    ``P + S_N`` are measured in the coordinates ``z2' = s z2`` with
-    ``s = max(1, c |ki|)``, i.e. the constraints read ``T Theta T <= -t I`` and
-    ``T_Z (P + S_N) T_Z >= t I`` with ``T = diag(1, 1/s, 1, ...)``.  A congruence keeps the
-    inertia (Sylvester), so the LMIs are equivalent; only the margin's metric changes.
+    Conditioning: ``z2`` enters ``chi(0)`` multiplied by ``c ki``, so the problem is posed in
+    the coordinates ``z2 = tau z2'``, ``tau = 1 / max(1, c |ki|)``: ``T = diag(1, tau, 1,
+    ...)``, ``P' = T_Z P T_Z``, ``Theta' = T Theta T`` (a congruence keeps the inertia, so
+    the LMIs are equivalent; only the margin's metric changes).  The certificate returns
+    ``P`` in the original coordinates and the recheck rebuilds ``Theta`` from
+    :func:`build_matrices` (an independent code path from the parametric assembly).
     """
 
     def __init__(
@@ -462,38 +525,77 @@ class Theorem1LMI:
         self.form = _check_form(form)
         kp, ki = check_gains(kp, ki, need_equilibrium=True)
         self.m = build_matrices(params, kp, ki, N)
+        self.params = self.m.params
         self.margin_tol = check_finite("margin_tol", margin_tol)
         if self.margin_tol <= 0:
             raise ValueError(f"margin_tol must be > 0, got {margin_tol}")
         m = self.m
-        scale = np.ones(m.n_xi)
-        scale[1] = 1.0 / max(1.0, m.c * abs(m.ki))
-        self._T = np.diag(scale)
+        nZ, nxi = m.n_Z, m.n_xi
+        b = self._basis = _gain_basis(m)
         self.mu = cp.Parameter(nonneg=True, name="mu")
-        self.P = cp.Variable((m.n_Z, m.n_Z), symmetric=True, name="P")
+        names = ("kappa", "a", "rho", "kappa2", "a2", "kappa_a")
+        self._gp = {k: cp.Parameter(name=k) for k in names}
+        self.P = cp.Variable((nZ, nZ), symmetric=True, name="P_scaled")
         self.s = cp.Variable(2, name="S")
         self.r = cp.Variable(2, name="R")
         self.Q = cp.Variable((2, 2), symmetric=True, name="Q")
         self.t = cp.Variable(name="t")
         S1, S2 = self.s[0], self.s[1]
         R1, R2 = self.r[0], self.r[1]
-        self._exprs = self._expressions(self.P, S1, S2, R1, R2, self.Q, self.mu)
-        th, pps, g0, g1 = self._exprs
+        gp, P, F = self._gp, self.P, m.F_N
+        # Theta_1 with g_i = u_i + kappa e_i + a v_i expanded in the monomials of (kappa, a)
+        h1, h2 = m.H_N[0:1], m.H_N[1:2]
+        th1 = (S1 + R1) * (h1.T @ h1) - S2 * (h2.T @ h2)
+        mono = {"1": None, "kappa": gp["kappa"], "a": gp["a"], "kappa2": gp["kappa2"],
+                "a2": gp["a2"], "kappa_a": gp["kappa_a"]}
+        for i, wgt in ((0, -S1), (1, S2 + R2)):
+            u, e, v = b.G0[i : i + 1], b.E[i : i + 1], b.Ga[i : i + 1]
+            pieces = {
+                "1": u.T @ u, "kappa": he(u.T @ e), "a": he(u.T @ v), "kappa2": e.T @ e,
+                "a2": v.T @ v, "kappa_a": he(e.T @ v),
+            }
+            for key, C in pieces.items():
+                term = wgt * C
+                th1 = th1 + (term if mono[key] is None else mono[key] * term)
+        th2 = he(b.D0.T @ P @ F)
+        for key, Dm in (("kappa", b.Dk), ("a", b.Da), ("rho", b.Dr)):
+            th2 = th2 + gp[key] * he(Dm.T @ P @ F)
+        th = m.c * th1 + th2 - Q_N(m, self.Q)
+        SN = S_N(m, S1, S2)
+        PP = P + SN if self.form == "printed" else P
+        th = th + 2 * self.mu * (F.T @ PP @ F)
+        pps = P + SN
+        g0 = gamma_mu(m, S1, S2, R1, R2, self.Q, self.mu, 0.0, self.form)
+        g1 = gamma_mu(m, S1, S2, R1, R2, self.Q, self.mu, 1.0, self.form)
         I2 = np.eye(2)
         sym = lambda X: 0.5 * (X + X.T)  # noqa: E731 -- cvxpy needs explicit symmetry
-        Tx, Tz = self._T, self._T[: m.n_Z, : m.n_Z]
-        pps_s = Tz @ pps @ Tz
         cons = [
-            sym(Tx @ th @ Tx) << -self.t * np.eye(m.n_xi),
-            sym(pps_s) >> self.t * np.eye(m.n_Z),
+            sym(th) << -self.t * np.eye(nxi),
+            sym(pps) >> self.t * np.eye(nZ),
             self.s >= self.t,
             self.r >= 0,
             self.Q >> self.t * I2,
             sym(g0) >> self.t * I2,
             sym(g1) >> self.t * I2,
-            cp.trace(pps_s) + cp.sum(self.s) + cp.sum(self.r) + cp.trace(self.Q) == 1,
+            cp.trace(pps) + cp.sum(self.s) + cp.sum(self.r) + cp.trace(self.Q) == 1,
         ]
         self.problem = cp.Problem(cp.Maximize(self.t), cons)
+        self._set_gains(kp, ki)
+
+    def _set_gains(self, kp: float, ki: float) -> None:
+        kp, ki = check_gains(kp, ki, need_equilibrium=True)
+        if (kp, ki) != (self.m.kp, self.m.ki):
+            self.m = build_matrices(self.params, kp, ki, self.m.N)
+        c = self.m.c
+        tau = _scale(c, ki)
+        kappa, a = c * ki * tau, c * (self.params.g + kp)
+        vals = {"kappa": kappa, "a": a, "rho": 1.0 / tau, "kappa2": kappa**2, "a2": a**2,
+                "kappa_a": kappa * a}
+        for k, v in vals.items():
+            self._gp[k].value = v
+        scale = np.ones(self.m.n_xi)
+        scale[1] = tau
+        self._T = np.diag(scale)
 
     def _expressions(self, P, S1, S2, R1, R2, Q, mu):
         m = self.m
@@ -503,15 +605,25 @@ class Theorem1LMI:
         g1 = gamma_mu(m, S1, S2, R1, R2, Q, mu, 1.0, self.form)
         return th, pps, g0, g1
 
-    def recheck(self, P, S, R, Q, mu: float) -> dict[str, float]:
-        """Margins recomputed with numpy eigenvalues for given matrices (``theta`` and
-        ``P_plus_S`` in the scaled coordinates of the class docstring: same signs)."""
-        P = 0.5 * (P + P.T)
-        Q = 0.5 * (Q + Q.T)
-        th, pps, g0, g1 = self._expressions(P, S[0], S[1], R[0], R[1], Q, mu)
+    def _scaled(self, P, S, R, Q, mu):
+        th, pps, g0, g1 = self._expressions(0.5 * (P + P.T), S[0], S[1], R[0], R[1], Q, mu)
         nz = self.m.n_Z
         th = self._T @ th @ self._T
         pps = self._T[:nz, :nz] @ pps @ self._T[:nz, :nz]
+        return 0.5 * (th + th.T), 0.5 * (pps + pps.T), g0, g1
+
+    def eigenvalues(self, P, S, R, Q, mu: float) -> tuple[NDArray, NDArray]:
+        """Eigenvalues of the scaled ``Theta_{N,mu}`` and ``P + S_N`` (ascending), for ``P``
+        in the original coordinates."""
+        th, pps, _, _ = self._scaled(P, S, R, Q, mu)
+        return np.linalg.eigvalsh(th), np.linalg.eigvalsh(pps)
+
+    def recheck(self, P, S, R, Q, mu: float) -> dict[str, float]:
+        """Margins recomputed with numpy eigenvalues for given matrices (``P`` in the
+        original coordinates; ``theta`` and ``P_plus_S`` measured after the congruence of
+        the class docstring: same signs)."""
+        Q = 0.5 * (Q + Q.T)
+        th, pps, g0, g1 = self._scaled(P, S, R, Q, mu)
         ev = lambda X: np.linalg.eigvalsh(0.5 * (X + X.T))  # noqa: E731
         return {
             "theta": float(ev(th)[-1]),
@@ -523,15 +635,23 @@ class Theorem1LMI:
             "Q": float(ev(Q)[0]),
         }
 
-    def solve(self, mu: float = 0.0) -> StabilityCertificate:
-        """Solve at ``mu`` and return the verified certificate."""
+    def solve(
+        self, mu: float = 0.0, *, kp: float | None = None, ki: float | None = None
+    ) -> StabilityCertificate:
+        """Solve at ``mu`` (and, optionally, new gains) and return the verified certificate."""
         import cvxpy as cp
 
         mu = _check_mu(mu)
+        if kp is not None or ki is not None:
+            self._set_gains(self.m.kp if kp is None else kp, self.m.ki if ki is None else ki)
         self.mu.value = mu
         m, tol = self.m, self.margin_tol
         try:
-            self.problem.solve(solver=cp.CLARABEL)
+            with warnings.catch_warnings():
+                # "Solution may be inaccurate": the status says so and the verdict becomes
+                # "inconclusive"; no need for a warning on top
+                warnings.filterwarnings("ignore", message="Solution may be inaccurate")
+                self.problem.solve(solver=cp.CLARABEL)
             status = str(self.problem.status)
         except cp.error.SolverError as exc:  # numerical failure -> inconclusive
             status = f"solver_error: {exc}"
@@ -544,10 +664,14 @@ class Theorem1LMI:
                 solve_time, {}, None, None, None, None,
             )
         t = float(t)
-        P, Q = np.array(self.P.value), np.array(self.Q.value)
+        Tz_inv = np.diag(1.0 / np.diag(self._T)[: m.n_Z])
+        Ps = np.array(self.P.value)
+        P = Tz_inv @ (0.5 * (Ps + Ps.T)) @ Tz_inv  # back to the original coordinates
+        Q = np.array(self.Q.value)
         S = (float(self.s.value[0]), float(self.s.value[1]))
         R = (float(self.r.value[0]), float(self.r.value[1]))
         margins = self.recheck(P, S, R, Q, mu)
+        eigs = self.eigenvalues(P, S, R, Q, mu)
         if t >= tol:
             half = 0.5 * tol
             ok = (
@@ -562,7 +686,7 @@ class Theorem1LMI:
             verdict = "inconclusive"
         return StabilityCertificate(
             verdict, m.N, m.kp, m.ki, mu, self.form, t, tol, status, solve_time, margins,
-            P, S, R, Q,
+            P, S, R, Q, *eigs,
         )
 
 
@@ -709,14 +833,16 @@ class StabilityMap:
 
 
 def _map_row(args: tuple) -> list[tuple[str, float]]:
-    """Worker (top-level, picklable): one ``kp`` row of :func:`stability_map`."""
+    """Worker (top-level, picklable): one ``kp`` row of :func:`stability_map`, one compiled
+    problem re-solved for every ``ki``."""
     params, kp, kis, N, mu, form, margin_tol = args
     from .parameters import mu_max as _mu_max
 
+    mu_k = mu[1] * _mu_max(params, kp) if isinstance(mu, tuple) else mu
+    lmi = Theorem1LMI(params, kp, kis[0], N, form, margin_tol=margin_tol)
     out = []
     for ki in kis:
-        mu_k = mu[1] * _mu_max(params, kp) if isinstance(mu, tuple) else mu
-        cert = stability(params, kp, ki, N, mu_k, form, margin_tol=margin_tol)
+        cert = lmi.solve(mu_k, kp=kp, ki=ki)
         out.append((cert.verdict, cert.t))
     return out
 
@@ -745,6 +871,8 @@ def stability_map(
         ``mu_fraction * mu_max(kp)`` (eq:alphamax) at each ``kp``.
     executor
         Any ``concurrent.futures.Executor``; rows are submitted to it (``None``: serial).
+        For a ``ProcessPoolExecutor`` prefer ``mp_context=multiprocessing.get_context(
+        "spawn")``: forking a process in which Clarabel has already run can deadlock.
     progress
         Show a tqdm bar over rows.
     """

@@ -1,0 +1,94 @@
+"""Tests of drilltutor.spectrum: the characteristic equation, root finding, second method."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from drilltutor import PhysicalParameters, kp_delay_bound, mu_max, normalize
+from drilltutor import spectrum as sp
+
+P0 = normalize()
+PU = normalize(PhysicalParameters(gamma_t=0.0))
+
+
+def test_zero_is_not_a_root():
+    """Delta(0) = alpha1 ki != 0 (unique equilibrium, lem:equilibirum)."""
+    val = sp.characteristic_function(P0, 1e-3, 10.0, 0.0)
+    assert math.isclose(abs(val), P0.alpha1 * 10.0, rel_tol=1e-12)
+
+
+def test_entire_no_branch_cut():
+    """Delta is continuous across the negative real axis of lambda^2 (no sqrt branch cut)."""
+    s = np.array([-0.1 + 1e-9j, -0.1 - 1e-9j])
+    v = sp.characteristic_function(P0, 1e-3, 10.0, s)
+    assert abs(v[0] - np.conj(v[1])) < 1e-6 * abs(v[0])
+
+
+def test_roots_are_roots_and_count_matches():
+    r = sp.rightmost_roots(P0, 1e-3, 10.0, im_max=40.0)
+    assert r.complete and r.count_argument > 4
+    vals = sp.characteristic_function(P0, 1e-3, 10.0, r.roots)
+    scale = np.abs(sp.characteristic_function(P0, 1e-3, 10.0, r.roots + 1e-3))
+    assert np.all(np.abs(vals) < 1e-6 * scale)
+    # conjugate symmetry of a real system
+    assert np.allclose(np.sort_complex(r.roots), np.sort_complex(np.conj(r.roots)), atol=1e-7)
+
+
+def test_chebyshev_agrees_with_characteristic_roots():
+    r = sp.rightmost_roots(P0, 1e-3, 10.0, im_max=25.0)
+    ev = sp.chebyshev_eigenvalues(P0, 1e-3, 10.0, n=60)
+    ev = ev[np.abs(ev.imag) < 25.0]
+    for root in r.roots:
+        assert np.min(np.abs(ev - root)) < 1e-6 * max(1.0, abs(root))
+
+
+def test_high_frequency_chain_near_minus_mu_max_minus_half_gamma():
+    r = sp.rightmost_roots(P0, 1e-3, 10.0, im_max=120.0)
+    far = r.roots[np.abs(r.roots.imag) > 100]
+    assert far.size > 0
+    assert np.all(np.abs(far.real - (-mu_max(P0, 1e-3) - 0.5 * P0.gamma_t)) < 0.01)
+
+
+def test_mu_max_bounds_decay_only_without_damping():
+    """gamma_t = 0: true rate <= mu_max; gamma_t = 0.27: the true rate exceeds mu_max."""
+    r0 = sp.rightmost_roots(PU, 1e-3, 10.0, im_max=60.0)
+    assert r0.decay_rate <= mu_max(PU, 1e-3) + 1e-9
+    r = sp.rightmost_roots(P0, 1e-3, 10.0, im_max=60.0)
+    assert r.decay_rate > 2 * mu_max(P0, 1e-3)
+
+
+def test_unstable_for_negative_ki():
+    r = sp.rightmost_roots(P0, 1e-3, -1.0, re_max=5.0, im_max=20.0)
+    assert r.complete
+    assert r.decay_rate < 0
+    assert np.max(r.roots.real) > 0 and abs(r.roots[0].imag) < 1e-9  # real root: Delta(0) < 0
+
+
+def test_delay_destabilises_only_beyond_bound_undamped():
+    g = kp_delay_bound(PU)
+    assert sp.delayed_chain_limit(PU, 0.5 * g) < 0 < sp.delayed_chain_limit(PU, 2.5 * g)
+    a_lo, _ = sp.delayed_abscissa(PU, 0.5 * g, 10.0, 0.01, delay_on="proportional")
+    a_hi, root = sp.delayed_abscissa(PU, 2.5 * g, 10.0, 0.01, delay_on="proportional")
+    assert a_lo < 0 < a_hi
+    assert abs(root.imag * 0.01 - math.pi) < 0.3  # e^{-s h} ~ -1 on the unstable chain
+
+
+def test_damped_bound_larger_and_undamped_equals_paper():
+    assert math.isclose(sp.damped_kp_delay_bound(PU), kp_delay_bound(PU), rel_tol=1e-6)
+    assert sp.damped_kp_delay_bound(P0) > 10 * kp_delay_bound(P0)
+
+
+def test_bad_input():
+    with pytest.raises(ValueError, match="ki"):
+        sp.characteristic_function(P0, 1e-3, 0.0, 1.0)
+    with pytest.raises(ValueError, match="delay"):
+        sp.characteristic_function(P0, 1e-3, 1.0, 1.0, delay=-1.0)
+    with pytest.raises(ValueError, match="n must"):
+        sp.chebyshev_eigenvalues(P0, 1e-3, 1.0, n=2)
+    with pytest.raises(ValueError, match="re_min"):
+        sp.rightmost_roots(P0, 1e-3, 1.0, re_min=1.0, re_max=0.0)
+    with pytest.raises(ValueError, match="delay_on"):
+        sp.characteristic_function(P0, 1e-3, 1.0, 1.0, delay=0.1, delay_on="ki")

@@ -1,0 +1,269 @@
+"""Tests of drilltutor.theorem1: the Lyapunov identity, the verified LMI and the bisection."""
+
+from __future__ import annotations
+
+import math
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from drilltutor import PhysicalParameters, mu_max, normalize
+from drilltutor import theorem1 as t1
+
+P0 = normalize()
+
+
+@pytest.mark.parametrize("N", [0, 1, 4])
+@pytest.mark.parametrize("mu", [0.0, 0.37])
+@pytest.mark.parametrize("seed", [0, 1])
+def test_identity_derived_matrices(N, mu, seed):
+    """dV/dt + 2 mu V from the PDE equals the matrix expression (eq:VNdotLinear, exact)."""
+    chk = t1.lyapunov_identity(P0, 1e-3, 10.0, N, mu=mu, seed=seed)
+    assert chk.rel_error < 1e-12
+    assert chk.dZ_error < 1e-12
+
+
+def test_identity_other_parameters():
+    """Identity with strong damping, larger gains and the consistent convention."""
+    p = normalize(PhysicalParameters(gamma_t=2.0, g=5e4), convention="consistent")
+    chk = t1.lyapunov_identity(p, 0.3, -4.0, 3, mu=0.1, degree=9, seed=5)
+    assert chk.rel_error < 1e-12
+
+
+def test_identity_printed_D_fails():
+    """The printed D_N (c M_N, -gamma_t/2, ell transposed) violates the exact derivative."""
+    m = t1.build_matrices(P0, 1e-3, 10.0, 3)
+    chk = t1.lyapunov_identity(P0, 1e-3, 10.0, 3, D=t1.printed_D_N(m))
+    assert chk.rel_error > 1e-3
+    assert chk.dZ_error > 1e-3
+
+
+def test_printed_D_equals_derived_after_undoing_typos():
+    """The printed D_N differs from ours only by the three stated slips."""
+    m = t1.build_matrices(P0, 1e-3, 10.0, 2)
+    Dp = t1.printed_D_N(m)
+    assert not np.allclose(Dp, m.D_N)
+    # N = 0, gamma_t = 0: ell = 0 and the damping term vanishes; only the factor c remains
+    p = normalize(PhysicalParameters(gamma_t=0.0))
+    m0 = t1.build_matrices(p, 1e-3, 10.0, 0)
+    Dp0 = t1.printed_D_N(m0)
+    np.testing.assert_allclose(Dp0[2:], m0.c * m0.D_N[2:], atol=1e-14)
+
+
+def test_stability_nominal_feasible_and_verified():
+    cert = t1.stability(P0, 1e-3, 10.0, 3)
+    assert cert.verdict == "feasible"
+    assert cert.status == "optimal"
+    assert cert.margins["theta"] < 0
+    assert cert.margins["P_plus_S"] > 0 and cert.margins["Q"] > 0
+    assert min(cert.margins["gamma0"], cert.margins["gamma1"]) > 0
+    # the margins are recomputed from the returned matrices, not copied from the solver
+    again = t1.Theorem1LMI(P0, 1e-3, 10.0, 3).recheck(cert.P, cert.S, cert.R, cert.Q, 0.0)
+    assert again == cert.margins
+    assert 0 < cert.t <= 1
+
+
+def test_stability_infeasible_beyond_mu_max():
+    """eq:alphamax is necessary for the LMI: 2 mu_max is infeasible (both forms)."""
+    for form in t1.FORMS:
+        cert = t1.stability(P0, 1e-3, 10.0, 2, mu=2 * mu_max(P0, 1e-3), form=form)
+        assert cert.verdict == "infeasible"
+        assert cert.t < 0
+
+
+def test_forms_agree_at_mu_zero():
+    a = t1.stability(P0, 1e-3, 10.0, 1, 0.0, "rigorous")
+    b = t1.stability(P0, 1e-3, 10.0, 1, 0.0, "printed")
+    assert math.isclose(a.t, b.t, rel_tol=1e-5)
+
+
+def test_certificate_rejects_tampered_matrices():
+    """A rescaled P breaks Theta < 0; the numpy recheck sees it."""
+    lmi = t1.Theorem1LMI(P0, 1e-3, 10.0, 1)
+    cert = lmi.solve(0.0)
+    bad = lmi.recheck(-cert.P, cert.S, cert.R, cert.Q, 0.0)
+    assert bad["P_plus_S"] < 0 or bad["theta"] > 0
+
+
+def test_rigorous_certificate_implies_decay_inequality():
+    """With a rigorous certificate at mu, dV/dt + 2 mu V < 0 on random admissible states."""
+    mu = 0.004
+    lmi = t1.Theorem1LMI(P0, 1e-3, 10.0, 2, "rigorous")
+    cert = lmi.solve(mu)
+    assert cert.feasible
+    m = lmi.m
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        p, q, z1, z2 = t1.random_admissible_state(P0, m.kp, m.ki, 8, rng)
+        val = _vdot_plus(P0, m, cert, mu, p, q, z1, z2)
+        assert val < 0
+
+
+def _vdot_plus(params, m, cert, mu, p, q, z1, z2):
+    from drilltutor.legendre import gauss_nodes, shifted_legendre_all
+
+    c, gam = params.c, params.gamma_t
+    pt, qt = q.deriv(), c**2 * p.deriv() - gam * q
+    x, w = gauss_nodes(20)
+    chi = np.vstack([q(x) + c * p(x), q(x) - c * p(x)])
+    chit = np.vstack([qt(x) + c * pt(x), qt(x) - c * pt(x)])
+    L = shifted_legendre_all(m.N, x)
+    Z = np.concatenate([[z1, z2], ((L * w) @ chi.T).ravel()])
+    Zt = np.concatenate(
+        [[-params.c_b * params.alpha2 * z1 - params.alpha1 * p(1.0), q(0.0)],
+         ((L * w) @ chit.T).ravel()]
+    )
+    S1, S2 = cert.S
+    R1, R2 = cert.R
+    Wx = np.array([t1.W_matrix(S1, S2, R1, R2, xx) for xx in x])
+    V = Z @ cert.P @ Z + np.einsum("in,nij,jn,n->", chi, Wx, chi, w)
+    Vd = 2 * Z @ cert.P @ Zt + 2 * np.einsum("in,nij,jn,n->", chi, Wx, chit, w)
+    return Vd + 2 * mu * V
+
+
+def test_decay_rate_hierarchy_and_bounds():
+    """mu(N) is nondecreasing in N (rem:hierarchy) and the rigorous mu stays below mu_max."""
+    mus = [t1.decay_rate(P0, 1e-3, 10.0, N, tol=1e-6).mu for N in (0, 1, 2)]
+    assert mus[0] > 0
+    assert mus[0] <= mus[1] + 1e-6 <= mus[2] + 2e-6
+    assert mus[2] < mu_max(P0, 1e-3)
+
+
+def test_decay_rate_result_certified_and_bracketed():
+    r = t1.decay_rate(P0, 1e-3, 10.0, 1, tol=1e-6)
+    assert r.certified and r.certificate.feasible
+    assert math.isclose(r.certificate.mu, r.mu)
+    lo, hi = r.bracket
+    assert lo == r.mu and 0 < hi - lo <= 1e-6
+    assert not t1.stability(P0, 1e-3, 10.0, 1, hi).feasible
+
+
+def test_decay_rate_cap_mu_max():
+    r = t1.decay_rate(P0, 1e-3, 10.0, 0, tol=1e-6, cap="mu_max")
+    r2 = t1.decay_rate(P0, 1e-3, 10.0, 0, tol=1e-6)
+    assert abs(r.mu - r2.mu) < 2e-6
+    assert r.bracket[1] <= mu_max(P0, 1e-3)
+
+
+def test_printed_form_at_least_rigorous():
+    """eq:thetaMu is weaker than the rigorous form (it drops 2 mu int chi^T W chi - Bessel)."""
+    a = t1.decay_rate(P0, 1e-3, 10.0, 1, tol=1e-6, form="printed").mu
+    b = t1.decay_rate(P0, 1e-3, 10.0, 1, tol=1e-6, form="rigorous").mu
+    assert a >= b - 1e-6
+
+
+def test_stability_map_serial_and_executor():
+    kps, kis = [1e-3, 5e-3], [1.0, 10.0]
+    m1 = t1.stability_map(P0, kps, kis, 1, progress=False)
+    with ThreadPoolExecutor(max_workers=1) as ex:
+        m2 = t1.stability_map(P0, kps, kis, 1, executor=ex, progress=False)
+    assert m1.verdicts.shape == (2, 2)
+    assert (m1.verdicts == m2.verdicts).all()
+    assert m1.feasible.all()
+    m3 = t1.stability_map(P0, [1e-3], [10.0], 1, mu="mu_max", mu_fraction=2.0, progress=False)
+    assert m3.verdicts[0, 0] == "infeasible"
+
+
+def test_map_worker_picklable():
+    import pickle
+
+    assert pickle.loads(pickle.dumps(t1._map_row)) is t1._map_row
+
+
+@pytest.mark.parametrize(
+    "kwargs, exc",
+    [
+        ({"N": -1}, ValueError),
+        ({"N": 1.5}, TypeError),
+        ({"ki": 0.0}, ValueError),
+        ({"kp": float("nan")}, ValueError),
+        ({"kp": -1.0}, ValueError),
+        ({"mu": -0.1}, ValueError),
+        ({"mu": float("inf")}, ValueError),
+        ({"form": "paper"}, ValueError),
+    ],
+)
+def test_bad_input(kwargs, exc):
+    args = {"kp": 1e-3, "ki": 10.0, "N": 1, "mu": 0.0, "form": "rigorous"} | kwargs
+    with pytest.raises(exc):
+        t1.stability(P0, **args)
+
+
+def test_bad_input_sweeps():
+    with pytest.raises(ValueError, match="tol"):
+        t1.decay_rate(P0, 1e-3, 10.0, 1, tol=0.0)
+    with pytest.raises(ValueError, match="mu"):
+        t1.stability_map(P0, [1e-3], [1.0], 1, mu="fast", progress=False)
+    with pytest.raises(ValueError, match="ki"):
+        t1.stability_map(P0, [1e-3], [0.0], 1, progress=False)
+
+
+def test_printed_corollary_unsound_rigorous_sound():
+    """Counterexample (gamma_t = 0, kp = 1e-3, ki = 0.1): the true decay rate from the
+    spectrum is ~2.45e-3; eq:thetaMu as printed certifies about twice that, the rigorous
+    form stays below it."""
+    from drilltutor import spectrum as sp
+
+    und = normalize(PhysicalParameters(gamma_t=0.0))
+    true_rate = sp.true_decay_rate(und, 1e-3, 0.1, im_max=60.0)
+    printed = t1.decay_rate(und, 1e-3, 0.1, 3, tol=1e-6, form="printed").mu
+    rigorous = t1.decay_rate(und, 1e-3, 0.1, 3, tol=1e-6, form="rigorous").mu
+    assert printed > 1.5 * true_rate
+    assert rigorous <= true_rate
+    assert rigorous > 0.9 * true_rate  # and it is nearly tight here
+
+
+def test_parametric_gain_basis_reproduces_scaled_matrices():
+    """The DPP assembly (affine in the gain monomials) equals T_Z^{-1} D_N T and G_N T."""
+    for kp, ki in [(0.02, 100.0), (0.0, 0.3), (1e-3, -7.0)]:
+        m = t1.build_matrices(P0, kp, ki, 3)
+        b = t1._gain_basis(m)
+        tau = t1._scale(m.c, ki)
+        T = np.diag([1.0, tau] + [1.0] * (m.n_xi - 2))
+        Tz = T[: m.n_Z, : m.n_Z]
+        a, kap = m.c * (P0.g + kp), m.c * ki * tau
+        np.testing.assert_allclose(
+            np.linalg.inv(Tz) @ m.D_N @ T, b.D0 + kap * b.Dk + a * b.Da + b.Dr / tau, atol=1e-12
+        )
+        np.testing.assert_allclose(m.G_N @ T, b.G0 + kap * b.E + a * b.Ga, atol=1e-12)
+
+
+def test_resolve_with_new_gains_matches_fresh_problem():
+    lmi = t1.Theorem1LMI(P0, 1e-3, 10.0, 2)
+    for kp, ki in [(0.02, 100.0), (0.0, 0.5)]:
+        a = lmi.solve(0.001, kp=kp, ki=ki)
+        b = t1.stability(P0, kp, ki, 2, 0.001)
+        assert a.verdict == b.verdict == "feasible"
+        assert math.isclose(a.t, b.t, rel_tol=1e-5)
+        assert (a.kp, a.ki) == (kp, ki)
+
+
+class _StubProblem:
+    """Stands in for the cvxpy problem: keeps the variables' values, reports ``status``."""
+
+    def __init__(self, status):
+        self.status = status
+        self.solver_stats = None
+
+    def solve(self, **kwargs):
+        return None
+
+
+def test_inaccurate_status_is_inconclusive():
+    lmi = t1.Theorem1LMI(P0, 1e-3, 10.0, 1)
+    assert lmi.solve(0.0).feasible
+    lmi.problem = _StubProblem("optimal_inaccurate")
+    cert = lmi.solve(0.0)
+    assert cert.verdict == "inconclusive" and cert.status == "optimal_inaccurate"
+
+
+def test_failed_recheck_is_inconclusive():
+    """Solver says optimal with a large margin, but the returned matrices are wrong."""
+    lmi = t1.Theorem1LMI(P0, 1e-3, 10.0, 1)
+    assert lmi.solve(0.0).feasible
+    lmi.P.value = -lmi.P.value
+    lmi.t.value = 0.1
+    lmi.problem = _StubProblem("optimal")
+    cert = lmi.solve(0.0)
+    assert cert.t == 0.1 and cert.verdict == "inconclusive"
