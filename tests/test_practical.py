@@ -1,0 +1,436 @@
+"""Tests for drilltutor.practical: Theorem 2 (theo:practical), its rigorous form, the bound."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from drilltutor import normalize
+from drilltutor.friction import T_nl
+from drilltutor.legendre import gauss_nodes, shifted_legendre_all
+from drilltutor.practical import (
+    bound_curve,
+    build_practical,
+    eps_values,
+    gamma_mu,
+    pi_0,
+    practical_bound,
+    sector_matrices,
+    selectors,
+    solve_practical,
+    theta_bar,
+    xi_matrix,
+)
+from drilltutor.theorem1 import S_N
+
+RNG = np.random.default_rng(20261213)
+KP, KI, OMEGA0 = 1e-3, 10.0, 5.0
+
+
+@pytest.fixture(scope="module")
+def pm3():
+    return build_practical(None, KP, KI, 3, OMEGA0)
+
+
+@pytest.fixture(scope="module")
+def cert_rigorous(pm3):
+    info, cert = solve_practical(pm3, 0.012, form="rigorous", which_eps="eps1", sectors="stick")
+    assert info["verdict"] == "feasible"
+    return info, cert
+
+
+@pytest.fixture(scope="module")
+def cert_printed(pm3):
+    info, cert = solve_practical(pm3, 0.012, form="printed")
+    assert info["verdict"] == "feasible"
+    return info, cert
+
+
+def _random_decision(n_Z):
+    A = RNG.normal(size=(n_Z, n_Z))
+    P = A + A.T
+    S1, S2, R1, R2 = RNG.uniform(0.1, 2.0, size=4)
+    B = RNG.normal(size=(2, 2))
+    return P, S1, S2, R1, R2, B @ B.T
+
+
+def _polynomial_state(pm, deg=9):
+    """A random smooth deviation (phi_x~, phi_t~) and everything the PDE derives from it."""
+    m, par = pm.m, pm.m.params
+    c, gt = m.c, m.gamma_t
+    ax, at = RNG.normal(size=deg + 1), RNG.normal(size=deg + 1)
+    px = np.polynomial.Polynomial(ax)
+    pt = np.polynomial.Polynomial(at)
+    nodes, weights = gauss_nodes(deg + m.N + 4)
+    Lk = shifted_legendre_all(m.N, nodes)  # (N+1, n)
+    chi = np.vstack([pt(nodes) + c * px(nodes), pt(nodes) - c * px(nodes)])  # (2, n)
+    dchi = np.vstack([pt.deriv()(nodes) + c * px.deriv()(nodes),
+                      pt.deriv()(nodes) - c * px.deriv()(nodes)])
+    # eq:chi_t: chi_t = Lambda chi_x - (gamma_t / 2) [[1, 1], [1, 1]] chi
+    chi_t = np.diag([c, -c]) @ dchi - 0.5 * gt * np.ones((2, 2)) @ chi
+    z1 = pt(1.0)  # phi_t(1) = z1
+    z2 = (px(0.0) - (par.g + m.kp) * pt(0.0)) / m.ki  # top boundary condition
+    T = float(RNG.uniform(-1.0, 1.0) * pm.t_max)  # any torque: the identity is exact
+    z1dot = -par.alpha1 * px(1.0) - par.alpha2 * par.c_b * z1 - par.alpha2 * (T - pm.T0)
+    z2dot = pt(0.0)
+    X = (Lk * weights) @ chi.T  # (N+1, 2): X_k = int chi L_k
+    Xdot = (Lk * weights) @ chi_t.T
+    Z = np.concatenate([[z1, z2], X.ravel()])
+    Zdot = np.concatenate([[z1dot, z2dot], Xdot.ravel()])
+    xi_bar = np.concatenate([Z, [pt(0.0), px(1.0), T / pm.torque_unit, 1.0]])
+    return dict(nodes=nodes, weights=weights, chi=chi, chi_t=chi_t, X=X, Z=Z, Zdot=Zdot,
+                xi_bar=xi_bar)
+
+
+@pytest.mark.parametrize("N", [0, 2, 4])
+def test_rigorous_bound_is_an_exact_identity_along_the_pde(N):
+    """xi_bar^T M xi_bar - (V' + tau0 (V - Vmax)) = int chi^T (Gamma_x + Q) chi - Bessel sum.
+
+    V' is computed from the PDE (eq:chi_t, boundary conditions, z1 equation with the
+    nonlinear torque), independently of D_N and of the LMI; M is the rigorous matrix
+    without sector terms.  Any slip in Theta_bar, in the alpha2 term or in the handling of
+    the integral term under tau0 breaks the identity.
+    """
+    pm = build_practical(None, KP, KI, N, OMEGA0)
+    m = pm.m
+    P, S1, S2, R1, R2, Q = _random_decision(m.n_Z)
+    tau0, v_max = 0.37, 3.0
+    s = _polynomial_state(pm)
+    x = s["nodes"]
+    W = np.array([[S1 + x * R1, 0 * x], [0 * x, S2 + (1 - x) * R2]])  # (2, 2, n)
+
+    def integral(Mx, a, b):
+        return float(np.sum(s["weights"] * np.einsum("in,ijn,jn->n", a, Mx, b)))
+
+    V = s["Z"] @ P @ s["Z"] + integral(W, s["chi"], s["chi"])
+    Vdot = 2 * s["Zdot"] @ P @ s["Z"] + 2 * integral(W, s["chi"], s["chi_t"])
+    M = xi_matrix(pm, P, S1, S2, R1, R2, Q, tau0, [0.0] * 4, v_max, form="rigorous",
+                  sectors="stick")
+    lhs = s["xi_bar"] @ M @ s["xi_bar"] - (Vdot + tau0 * (V - v_max))
+    G0 = gamma_mu(m, S1, S2, R1, R2, Q, 0.5 * tau0, 0.0)
+    G1 = gamma_mu(m, S1, S2, R1, R2, Q, 0.5 * tau0, 1.0)
+    Gx = np.einsum("ij,n->ijn", G0, 1 - x) + np.einsum("ij,n->ijn", G1, x)  # affine in x
+    Qx = np.einsum("ij,n->ijn", Q, np.ones_like(x))
+    bessel = sum((2 * k + 1) * s["X"][k] @ Q @ s["X"][k] for k in range(N + 1))
+    rhs = integral(Gx + Qx, s["chi"], s["chi"]) - bessel
+    assert lhs == pytest.approx(rhs, rel=1e-9, abs=1e-9 * (abs(Vdot) + abs(V)))
+
+
+def test_printed_xi_is_rigorous_plus_tau0_S_N(pm3):
+    P, S1, S2, R1, R2, Q = _random_decision(pm3.m.n_Z)
+    taus = [0.3, 0.2, 0.1]
+    Xp = xi_matrix(pm3, P, S1, S2, R1, R2, Q, 0.2, taus, 7.0, form="printed")
+    Xr = xi_matrix(pm3, P, S1, S2, R1, R2, Q, 0.2, taus, 7.0, form="rigorous")
+    Ft = selectors(pm3)["F_tilde"]
+    np.testing.assert_allclose(Xp - Xr, 0.2 * Ft.T @ S_N(pm3.m, S1, S2) @ Ft, atol=1e-12)
+
+
+def test_sector_forms_evaluate_the_lemma(pm3):
+    theta = 3.7
+    T = float(T_nl(theta, pm3.m.params.friction))
+    xb = np.zeros(pm3.n_bar)
+    xb[0] = theta - OMEGA0
+    xb[-2] = T / pm3.torque_unit
+    xb[-1] = 1.0
+    u = pm3.torque_unit
+    paper = sector_matrices(pm3, "paper")
+    assert xb @ paper["Pi_1"] @ xb * u**2 == pytest.approx(T**2 - pm3.t_max**2)
+    assert xb @ paper["Pi_2"] @ xb * u**2 == pytest.approx(pm3.t_min**2 - T**2)
+    assert xb @ paper["Pi_3"] @ xb * u == pytest.approx(-2 * theta * T)
+    stick = sector_matrices(pm3, "stick")
+    assert xb @ stick["Pi_4"] @ xb * u == pytest.approx(-2 * theta * (T - pm3.t_min))
+    assert xb @ stick["Pi_5"] @ xb * u == pytest.approx(-2 * theta * (T + pm3.t_min))
+    # Pi_0 = V_max - Z^T (P + S_N) Z
+    P, S1, S2, *_ = _random_decision(pm3.m.n_Z)
+    xb = RNG.normal(size=pm3.n_bar)
+    xb[-1] = 1.0
+    Z = xb[: pm3.m.n_Z]
+    assert xb @ pi_0(pm3, P, S1, S2, 5.0) @ xb == pytest.approx(
+        5.0 - Z @ (P + S_N(pm3.m, S1, S2)) @ Z)
+
+
+def test_theta_bar_alpha2_term(pm3):
+    """Theta_bar differs from diag(Theta_N, 0) by -2 alpha2 (T - T0) e1^T P Z exactly."""
+    P, S1, S2, R1, R2, Q = _random_decision(pm3.m.n_Z)
+    xb = RNG.normal(size=pm3.n_bar)
+    xb[-1] = 1.0
+    zero = theta_bar(pm3, P, S1, S2, R1, R2, Q)
+    base = np.zeros_like(zero)
+    n = pm3.n_xi
+    from drilltutor.theorem1 import theta_N
+
+    base[:n, :n] = theta_N(pm3.m, P, S1, S2, R1, R2, Q)
+    T = xb[-2] * pm3.torque_unit
+    Z = xb[: pm3.m.n_Z]
+    expected = -2 * pm3.alpha2 * (T - pm3.T0) * (P[0] @ Z)
+    assert xb @ (zero - base) @ xb == pytest.approx(expected, rel=1e-10)
+
+
+def _sector_samples(pm, n, stick_fraction=0.3):
+    """Random xi_bar with the torque from eq:torque, or stuck (theta = 0, |T| <= T_sb mu_sb)."""
+    fr = pm.m.params.friction
+    out = []
+    for _ in range(n):
+        xb = RNG.normal(size=pm.n_bar) * RNG.uniform(0.1, 200.0)
+        if RNG.uniform() < stick_fraction:
+            theta = 0.0
+            T = RNG.uniform(-1, 1) * fr.T_sb * fr.mu_sb
+        else:
+            theta = RNG.uniform(-30, 30)
+            T = float(T_nl(theta, fr))
+        xb[0] = theta - pm.omega0
+        xb[-2] = T / pm.torque_unit
+        xb[-1] = 1.0
+        out.append(xb)
+    return out
+
+
+def test_s_procedure_on_random_states_rigorous_stick(pm3, cert_rigorous):
+    """With a certificate, V' + tau0 (V - Vmax) bound < 0 on every sector-admissible state,
+    including stuck states with small torque."""
+    _, c = cert_rigorous
+    M = xi_matrix(pm3, c.P, c.S1, c.S2, c.R1, c.R2, c.Q, c.tau0, [0.0] * 4, c.v_max,
+                  form="rigorous", sectors="stick")
+    values = [xb @ M @ xb for xb in _sector_samples(pm3, 2000)]
+    assert max(values) < 0
+
+
+def test_s_procedure_on_random_states_printed(pm3, cert_printed):
+    _, c = cert_printed
+    Tb = theta_bar(pm3, c.P, c.S1, c.S2, c.R1, c.R2, c.Q)
+    P0 = pi_0(pm3, c.P, c.S1, c.S2, c.v_max)
+    checked = 0
+    for xb in _sector_samples(pm3, 3000, stick_fraction=0.0):
+        if xb @ P0 @ xb <= 0:  # outside {Z^T (P + S_N) Z < Vmax}
+            checked += 1
+            assert xb @ Tb @ xb < 0
+    assert checked > 100
+
+
+def test_verification_margins_and_eps(cert_rigorous, pm3):
+    info, c = cert_rigorous
+    assert set(info["margins"]) == {"Xi", "S", "Q", "Gamma_0", "Gamma_1"}
+    assert all(v > 0 for v in info["margins"].values())
+    eps = eps_values(pm3.m, c.P, c.S1, c.S2)
+    assert eps["eps_1"] == pytest.approx(info["eps_1"])
+    assert eps["eps_P"] >= eps["eps_1"]  # the z1 entry alone is a weaker requirement
+    assert info["X"] == pytest.approx(math.sqrt(c.v_max / eps["eps_1"]))
+    # eps_1 is really the eq:epsilon1 constant: both matrices PSD at eps_1, not beyond
+    M = c.P + S_N(pm3.m, c.S1, c.S2)
+    w = np.ones(pm3.m.n_Z)
+    for k in range(pm3.m.N + 1):
+        w[2 + 2 * k : 4 + 2 * k] = 0.5 * (2 * k + 1)
+    e = eps["eps_1"]
+    ok = min(np.linalg.eigvalsh(M - e * np.diag(w))[0], min(c.S1, c.S2) - e / 2)
+    bad = min(np.linalg.eigvalsh(M - 1.01 * e * np.diag(w))[0], min(c.S1, c.S2) - 1.01 * e / 2)
+    assert ok > -1e-9 * e and bad < 0
+
+
+def test_corollary2_feasible_for_stable_loop_small_tau0():
+    b = practical_bound(None, KP, KI, 2, OMEGA0, tau0=2e-3)
+    assert b.verdict == "feasible" and math.isfinite(b.X_bound) and b.X_bound > 0
+
+
+def test_corollary2_not_feasible_when_theorem1_fails():
+    b = practical_bound(None, KP, 1e4, 2, OMEGA0, tau0=1e-3)  # huge ki: linear loop unstable
+    assert b.verdict in ("infeasible", "inconclusive")
+    assert math.isinf(b.X_bound)
+
+
+def test_tau0_at_or_beyond_2mu_max_is_not_feasible():
+    from drilltutor.parameters import mu_max
+
+    b = practical_bound(None, KP, KI, 3, OMEGA0, tau0=2.05 * mu_max(normalize(), KP))
+    assert b.verdict != "feasible"
+
+
+def test_scaling_invariance_torque_unit_and_vmax():
+    ref = practical_bound(None, KP, KI, 3, OMEGA0, tau0=0.012)
+    kNm = practical_bound(None, KP, KI, 3, OMEGA0, tau0=0.012, torque_unit=1e3)
+    big = practical_bound(None, KP, KI, 3, OMEGA0, tau0=0.012, v_max=1e7)
+    assert ref.verdict == kNm.verdict == big.verdict == "feasible"
+    assert kNm.X_bound == pytest.approx(ref.X_bound, rel=2e-3)
+    assert big.X_bound == pytest.approx(ref.X_bound, rel=2e-3)
+
+
+def test_which_eps_ordering():
+    bp = practical_bound(None, KP, KI, 3, OMEGA0, tau0=0.012, which_eps="printed")
+    b1 = practical_bound(None, KP, KI, 3, OMEGA0, tau0=0.012, which_eps="eps1")
+    # maximising eps_P gives the smaller |z1~| bound; the H-norm bound is never smaller
+    assert bp.X_bound <= b1.x_bound_z1 * (1 + 1e-3)
+    assert b1.X_bound >= b1.x_bound_z1 * (1 - 1e-6)
+    assert bp.x_bound_H >= bp.x_bound_z1
+
+
+def test_optimal_search_not_worse_than_paper_search():
+    paper = practical_bound(None, KP, KI, 3, OMEGA0, tau0_search="paper")
+    best = practical_bound(None, KP, KI, 3, OMEGA0, tau0_search="optimal", n_grid=5)
+    assert paper.verdict == best.verdict == "feasible"
+    assert best.X_bound <= paper.X_bound * (1 + 1e-6)
+    assert 0 < best.tau0 < 2 * 7.74e-3 * 1.001
+
+
+def test_wider_sector_is_more_conservative():
+    ref = practical_bound(None, KP, KI, 2, OMEGA0, tau0=0.01)
+    wide = practical_bound(None, KP, KI, 2, OMEGA0, tau0=0.01, t_min=0.8 * ref.t_min,
+                           t_max=1.2 * ref.t_max)
+    assert wide.verdict == "feasible"
+    assert wide.X_bound > ref.X_bound
+
+
+def test_bound_curve_order_and_executor():
+    from concurrent.futures import ThreadPoolExecutor
+
+    vals = [5.0, 10.0]
+    serial = bound_curve("ki", vals, N=1, tau0=0.006, progress=False)
+    with ThreadPoolExecutor(max_workers=1) as ex:
+        par = bound_curve("ki", vals, N=1, tau0=0.006, progress=False, executor=ex)
+    assert serial.values == (5.0, 10.0)
+    np.testing.assert_allclose(serial.x_bound, par.x_bound, rtol=1e-6)
+    assert serial.verdicts == par.verdicts
+
+
+@pytest.mark.parametrize(
+    "kwargs, exc, word",
+    [
+        (dict(N=-1), ValueError, "N"),
+        (dict(N=2.5), TypeError, "N"),
+        (dict(ki=0.0), ValueError, "ki"),
+        (dict(kp=float("nan")), ValueError, "kp"),
+        (dict(omega0=0.0), ValueError, "omega0"),
+        (dict(tau0=-1.0), ValueError, "tau0"),
+        (dict(form="exact"), ValueError, "form"),
+        (dict(which_eps="eps2"), ValueError, "which_eps"),
+        (dict(sectors="none"), ValueError, "sectors"),
+        (dict(v_max=0.0), ValueError, "v_max"),
+        (dict(t_min=2e4), ValueError, "t_max"),
+        (dict(tau0_search="grid"), ValueError, "tau0_search"),
+    ],
+)
+def test_bad_input(kwargs, exc, word):
+    with pytest.raises(exc, match=word):
+        practical_bound(**kwargs)
+
+
+def test_bound_curve_bad_parameter():
+    with pytest.raises(ValueError, match="parameter"):
+        bound_curve("gamma", [1.0], progress=False)
+    with pytest.raises(ValueError, match="values"):
+        bound_curve("ki", [], progress=False)
+
+
+def test_typo_study_derived_entry_matches_the_bound():
+    from drilltutor.practical import typo_study
+
+    out = typo_study(N=2, tau0=0.01)
+    ref = practical_bound(None, KP, KI, 2, OMEGA0, tau0=0.01)
+    assert out["derived (drilltutor)"] == pytest.approx(ref.X_bound, rel=1e-6)
+    assert len({round(v, 3) for v in out.values()}) == len(out)  # each typo changes the bound
+
+
+def test_stick_gap_and_sector_check_on_a_synthetic_result(pm3, cert_rigorous):
+    from types import SimpleNamespace
+
+    from drilltutor.practical import sector_check, stick_gap
+
+    _, c = cert_rigorous
+    assert stick_gap(pm3, c, form="rigorous", sectors="stick")["gap"] <= 1e-6
+    fr = pm3.m.params.friction
+    t = np.linspace(0.0, 4.0, 401)
+    z1 = np.where(t < 2.0, 0.0, 6.0)  # stuck, then slipping
+    torque = np.where(t < 2.0, 0.1 * fr.T_sb * fr.mu_sb, T_nl(6.0, fr))
+    res = SimpleNamespace(t=t, z1=z1, friction=torque, stuck=t < 2.0, omega0=OMEGA0,
+                          params=pm3.m.params)
+    chk = sector_check(res)
+    assert chk.fail_fraction["lower"] == pytest.approx(0.5, abs=0.01)
+    assert chk.fail_fraction_stuck["lower"] == pytest.approx(1.0)
+    for k in ("upper", "sign", "stick_minus", "stick_plus"):
+        assert chk.fail_fraction[k] == 0.0
+    assert chk.stuck_fraction == pytest.approx(0.5, abs=0.01)
+
+
+def _state_in_region(pm, name):
+    """A random xi_bar in the named region of sector_regions("piecewise"), true torque."""
+    fr = pm.m.params.friction
+    xb = RNG.normal(size=pm.n_bar) * RNG.uniform(0.1, 50.0)
+    xb[-1] = 1.0
+    if name.startswith("stuck"):
+        T = RNG.uniform(-1, 1) * fr.T_sb * fr.mu_sb
+        theta = 0.0
+        par = pm.m.params
+        z1t = -pm.omega0
+        # phi_x~(1) from the torque balance z1~' = 0
+        xb[pm.n_xi - 1] = (-par.alpha2 * par.c_b * z1t - par.alpha2 * (T - pm.T0)) / par.alpha1
+    else:
+        sign = 1.0 if name.startswith("theta>0") else -1.0
+        if " in [" in name:
+            a, b = (float(v) for v in name.split("[")[1].rstrip("]").split(","))
+        else:
+            a = float(name.split(">=")[1])
+            b = a + 100.0
+        theta = sign * RNG.uniform(a, b)
+        if theta == 0.0:
+            theta = sign * 1e-9
+        T = float(T_nl(theta, fr))
+    xb[0] = theta - pm.omega0
+    xb[-2] = T / pm.torque_unit
+    return xb
+
+
+@pytest.mark.parametrize("sectors", ["split", "piecewise"])
+def test_region_forms_hold_on_their_regions(pm3, sectors):
+    from drilltutor.practical import sector_regions
+
+    regions = sector_regions(pm3, sectors, breakpoints=(1.0, 3.0, 10.0))
+    assert any(r.equality is not None for r in regions)
+    for reg in regions:
+        for _ in range(200):
+            if sectors == "split" and not reg.name.startswith("stuck"):
+                xb = _state_in_region(pm3, "theta>0 >= 0" if RNG.uniform() < 0.5
+                                      else "theta<0 >= 0")
+            else:
+                xb = _state_in_region(pm3, reg.name)
+            scale = np.max(np.abs(xb)) ** 2
+            for C in reg.forms:
+                assert xb @ C @ xb >= -1e-12 * scale
+            if reg.equality is not None:
+                np.testing.assert_allclose(reg.equality @ xb, 0.0, atol=1e-9 * np.sqrt(scale))
+
+
+def test_split_sectors_not_worse_than_stick():
+    stick = practical_bound(None, KP, KI, 2, OMEGA0, tau0=0.01, form="rigorous",
+                            which_eps="eps1", sectors="stick")
+    split = practical_bound(None, KP, KI, 2, OMEGA0, tau0=0.01, form="rigorous",
+                            which_eps="eps1", sectors="split")
+    assert split.verdict == stick.verdict == "feasible"
+    assert split.X_bound <= stick.X_bound * (1 + 1e-3)
+    assert any(k.startswith("Xi[stuck") for k in split.margins)
+
+
+def test_piecewise_sectors_solve_and_verify():
+    b = practical_bound(None, KP, KI, 1, OMEGA0, tau0=0.006, form="rigorous",
+                        which_eps="eps1", sectors="piecewise", breakpoints=(1.0, 5.0))
+    assert b.verdict == "feasible"
+    assert all(v > 0 for v in b.margins.values())
+    assert b.stick_gap <= 1e-6
+    with pytest.raises(ValueError, match="breakpoints"):
+        practical_bound(None, KP, KI, 1, OMEGA0, tau0=0.006, sectors="piecewise",
+                        breakpoints=(-1.0,))
+
+
+def test_figure_data_quick_bestKp_and_bad_name():
+    from drilltutor.practical import figure_data
+
+    data = figure_data("bestKp", quick=True, N=3, progress=False)
+    assert set(data) == {"paper procedure", "paper, fixed tau0 = 0.0153",
+                         "stick-valid (rigorous, eps_1)"}
+    assert all(c.parameter == "kp" and len(c.values) == 3 for c in data.values())
+    # the stick-valid bound is never above the paper's at the same gains
+    for a, b in zip(data["paper procedure"].bounds, data["stick-valid (rigorous, eps_1)"].bounds,
+                    strict=True):
+        if a.verdict == b.verdict == "feasible":
+            assert b.X_bound < a.X_bound
+    with pytest.raises(ValueError, match="name"):
+        figure_data("fig:torque")
