@@ -4,9 +4,18 @@ parts:
   - caption: Models
     chapters:
       - file: book/01_friction
+      - file: book/02_lumped
+      - file: book/03_distributed
+      - file: book/04_comparison
+      - file: book/05_closed_loop
   - caption: Analysis
     chapters:
       - file: book/06_legendre
+      - file: book/07_theorem1
+      - file: book/08_stick_slip
+      - file: book/09_practical
+      - file: book/10_pi_design
   - caption: Reference
     chapters:
+      - file: book/paper_vs_drilltutor
       - file: book/errata

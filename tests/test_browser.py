@@ -44,7 +44,7 @@ def site():
         [str(jb), "build", str(ROOT), "-W", "--keep-going"],
         capture_output=True, text=True, cwd=ROOT,
     )
-    assert proc.returncode == 0 or ROOT.joinpath(".devnowarn").exists(), proc.stdout[-4000:] + proc.stderr[-2000:]
+    assert proc.returncode == 0, proc.stdout[-4000:] + proc.stderr[-2000:]
     handler = functools.partial(http.server.SimpleHTTPRequestHandler, directory=str(HTML))
 
     class Quiet(handler.func):  # type: ignore[name-defined]

@@ -39,13 +39,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"drilltutor {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     for name in _GROUPS:
-        try:
-            module = importlib.import_module(f"{__name__}.{name}")
-        except ModuleNotFoundError as exc:  # DEV-ONLY: groups still being written
-            if exc.name != f"{__name__}.{name}":
-                raise
-            continue
-        module.register(sub)
+        importlib.import_module(f"{__name__}.{name}").register(sub)
     return parser
 
 
@@ -58,5 +52,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (ValueError, TypeError) as exc:
         print(f"drilltutor {args.command}: error: {exc}", file=sys.stderr)
         return 2
-    print(emit(result, getattr(args, "json", False)))
-    return 0
+    try:
+        print(emit(result, getattr(args, "json", False)))
+    except BrokenPipeError:  # e.g. piped into `head`
+        return 0
+    # a subcommand that completed but recorded failures asks for a non-zero exit
+    return int(result.get("_exit_code", 0))

@@ -1,0 +1,56 @@
+"""Benchmark of ``drilltutor reproduce``: prints a table.
+
+Targets: ``reproduce --quick`` <= 60 s; the full run <= 10 min on two cores (one process).
+The per-item timings come from the run's own ``numbers.json``.
+
+Run: ``.venv/bin/python benchmarks/bench_reproduce.py [--quick-only]``
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+
+def _run(outdir: Path, quick: bool) -> tuple[float, int, dict]:
+    cmd = [sys.executable, "-m", "drilltutor", "reproduce", str(outdir), "--no-progress",
+           "--json"] + (["--quick"] if quick else [])
+    t = time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    dt = time.perf_counter() - t
+    numbers = json.loads((outdir / "numbers.json").read_text()) if (
+        outdir / "numbers.json").exists() else {}
+    return dt, proc.returncode, numbers
+
+
+def main() -> None:
+    modes = [True] if "--quick-only" in sys.argv else [True, False]
+    rows = [("case", "seconds", "target", "result")]
+    detail = []
+    for quick in modes:
+        with tempfile.TemporaryDirectory() as tmp:
+            dt, rc, js = _run(Path(tmp), quick)
+            files = len(list(Path(tmp).iterdir()))
+        name = "reproduce --quick" if quick else "reproduce (full)"
+        errors = len(js.get("errors", [])) + len(js.get("figure_errors", []))
+        rows.append((name, f"{dt:.1f}", "60" if quick else "600",
+                     f"exit {rc}, {files} files, {errors} errors"))
+        tim = js.get("timings_s", {})
+        steps = [(f"item {k}", v) for k, v in tim.get("items", {}).items()]
+        steps += [(f"figure {k}", v) for k, v in tim.get("figures", {}).items()]
+        for step, sec in sorted(steps, key=lambda kv: -kv[1])[:6]:
+            detail.append((f"  {name}: {step}", f"{sec:.1f}", "", ""))
+    rows += detail
+    widths = [max(len(r[i]) for r in rows) for i in range(4)]
+    for k, r in enumerate(rows):
+        print("  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip())
+        if k == 0:
+            print("  ".join("-" * w for w in widths))
+
+
+if __name__ == "__main__":
+    main()

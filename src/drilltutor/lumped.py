@@ -1,0 +1,366 @@
+"""The two-inertia lumped model eq:lumpedMassModel (tab:lumpedMassModel) under a PI.
+
+States ``x = (theta, omega_r, omega_b, z2)`` with ``theta = Phi_r - Phi_b``::
+
+    I_r omega_r' = u1 - lambda_r (omega_r - omega_b) - k theta - d_r omega_r,
+    I_b omega_b' = -lambda_b (omega_b - omega_r) + k theta - d_b omega_b - T(omega_b),
+    theta' = omega_r - omega_b,     z2' = omega_r - Omega0,
+    u1 = -Kp (omega_r - Omega0) - Ki z2            (PI on the top speed).
+
+Gains.  The distributed model's PI (eq:controller) acts on ``u1_tilde = u_scale u1``
+(tab:normParameters), so the same controller in physical units is
+``Kp = kp / u_scale`` and ``Ki = ki / u_scale`` (:func:`physical_gains`).  With the paper's
+normalisation (``u_scale = 1 / (G J)``) the default ``kp = 1e-3``, ``ki = 10`` become
+``Kp = 944 N m s / rad`` and ``Ki = 9.44e6 N m / rad``; :func:`closed_loop_matrix` and
+:func:`stability_margin` check the linearisation (the book prints its eigenvalues).
+
+Friction eq:torque acts on the bit with a true stick phase: while ``omega_b = 0`` the rock
+supplies ``D = lambda_b omega_r + k theta`` as long as ``|D| <= T_sb mu_sb``
+(:func:`drilltutor.friction.stick_torque`); stick and break-away instants are located by
+the event finder of :func:`scipy.integrate.solve_ivp`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.integrate import solve_ivp
+
+from .friction import T_nl, stick_torque
+from .parameters import (
+    FrictionParameters,
+    LumpedParameters,
+    NormalizedParameters,
+    check_finite,
+    check_gains,
+    normalize,
+)
+from .simulate import LimitCycleStats, limit_cycle_stats
+
+__all__ = [
+    "physical_gains",
+    "open_loop_matrices",
+    "lpm_transfer",
+    "lpm_poles",
+    "H_LPM",
+    "lpm2_transfer",
+    "H_LPM2",
+    "closed_loop_matrix",
+    "stability_margin",
+    "LumpedResult",
+    "simulate_lumped",
+]
+
+
+def _lp(lp: LumpedParameters | None) -> LumpedParameters:
+    if lp is None:
+        return LumpedParameters()
+    if not isinstance(lp, LumpedParameters):
+        raise TypeError("lp must be a LumpedParameters instance")
+    return lp
+
+
+def physical_gains(
+    kp: float = 1e-3, ki: float = 10.0, params: NormalizedParameters | None = None
+) -> tuple[float, float]:
+    """``(Kp, Ki) = (kp, ki) / u_scale``: the DPM gains of eq:controller in N m s/rad, N m/rad."""
+    kp, ki = check_gains(kp, ki, need_equilibrium=False)
+    p = normalize() if params is None else params
+    return kp / p.u_scale, ki / p.u_scale
+
+
+def open_loop_matrices(
+    lp: LumpedParameters | None = None,
+) -> tuple[NDArray, NDArray, NDArray, NDArray]:
+    """State space of eq:lumpedMassModel with ``T = 0``: ``x = (Phi_r, Phi_r', Phi_b, Phi_b')``.
+
+    Returns ``(A, B, C, E)``: ``x' = A x + B u1 + E T``, output ``Phi_b = C x``.
+    """
+    p = _lp(lp)
+    A = np.array(
+        [
+            [0, 1, 0, 0],
+            [-p.k / p.I_r, -(p.lambda_r + p.d_r) / p.I_r, p.k / p.I_r, p.lambda_r / p.I_r],
+            [0, 0, 0, 1],
+            [p.k / p.I_b, p.lambda_b / p.I_b, -p.k / p.I_b, -(p.lambda_b + p.d_b) / p.I_b],
+        ],
+        dtype=float,
+    )
+    B = np.array([[0.0], [1.0 / p.I_r], [0.0], [0.0]])
+    E = np.array([[0.0], [0.0], [0.0], [-1.0 / p.I_b]])
+    C = np.array([[0.0, 0.0, 1.0, 0.0]])
+    return A, B, C, E
+
+
+def lpm_transfer(lp: LumpedParameters | None = None) -> tuple[NDArray, NDArray]:
+    """``H_LPM = num / den`` (u1 -> Phi_b, ``T = 0``), polynomial coefficients (highest first).
+
+    From eq:lumpedMassModel: ``num = lambda_b s + k`` and
+    ``den = (I_r s^2 + (lambda_r + d_r) s + k)(I_b s^2 + (lambda_b + d_b) s + k)
+    - (lambda_r s + k)(lambda_b s + k)`` (which has a root at ``s = 0``).
+    """
+    p = _lp(lp)
+    a = np.array([p.I_r, p.lambda_r + p.d_r, p.k])
+    b = np.array([p.I_b, p.lambda_b + p.d_b, p.k])
+    den = np.polysub(np.polymul(a, b), np.polymul([p.lambda_r, p.k], [p.lambda_b, p.k]))
+    den[-1] = 0.0  # exactly k^2 - k^2
+    return np.array([p.lambda_b, p.k], dtype=float), den
+
+
+def lpm_poles(lp: LumpedParameters | None = None) -> NDArray[np.complex128]:
+    """Poles of ``H_LPM`` sorted by modulus (the first is the integrator ``s = 0``)."""
+    _, den = lpm_transfer(lp)
+    r = np.roots(den)
+    r[np.abs(r) < 1e-12 * np.max(np.abs(r))] = 0.0
+    return r[np.argsort(np.abs(r))]
+
+
+def H_LPM(s: ArrayLike, lp: LumpedParameters | None = None) -> NDArray[np.complex128]:
+    """``H_LPM(s)`` in rad / (N m)."""
+    num, den = lpm_transfer(lp)
+    s = np.asarray(s, dtype=complex)
+    return np.polyval(num, s) / np.polyval(den, s)
+
+
+def lpm2_transfer(lp: LumpedParameters | None = None) -> tuple[NDArray, NDArray]:
+    """``H_LPM2``: the two dominant poles of ``H_LPM`` (smallest modulus, which are also the
+    closest to the imaginary axis here: ``0`` and a real pole) with the low-frequency gain
+    matched: ``lim_{s->0} s H_LPM2(s) = lim_{s->0} s H_LPM(s)`` (H_LPM has an integrator,
+    so the DC gain of the speed ``Phi_b'`` is the one that can be matched)."""
+    num, den = lpm_transfer(lp)
+    poles = lpm_poles(lp)
+    dom = poles[:2]
+    if np.max(np.abs(dom.imag)) > 0:
+        raise ValueError("the two dominant poles are not real; H_LPM2 keeps a real pair")
+    den2 = np.real(np.poly(dom))
+    # speed DC gain of H_LPM: num(0) / (den(s)/s at 0)
+    g_speed = num[-1] / den[-2]
+    k2 = g_speed * den2[-2]  # den2 = s (s - p1): den2[-2] = -p1
+    return np.array([k2]), den2
+
+
+def H_LPM2(s: ArrayLike, lp: LumpedParameters | None = None) -> NDArray[np.complex128]:
+    """``H_LPM2(s)`` in rad / (N m)."""
+    num, den = lpm2_transfer(lp)
+    s = np.asarray(s, dtype=complex)
+    return np.polyval(num, s) / np.polyval(den, s)
+
+
+def _friction_slope(omega0: float, fp: FrictionParameters) -> float:
+    """Slope of eq:torque at Omega0: ``c_b - T_sb (mu_sb - mu_cb) gamma_b exp(-gamma_b Omega0)``."""
+    return fp.c_b - fp.T_sb * (fp.mu_sb - fp.mu_cb) * fp.gamma_b * math.exp(
+        -fp.gamma_b * abs(omega0)
+    )
+
+
+def closed_loop_matrix(
+    Kp: float,
+    Ki: float,
+    omega0: float = 5.0,
+    lp: LumpedParameters | None = None,
+    friction: FrictionParameters | None = None,
+    *,
+    linear_torque: bool = False,
+) -> NDArray[np.float64]:
+    """Jacobian of the PI closed loop at its equilibrium, states ``(theta, omega_r, omega_b, z2)``.
+
+    ``linear_torque=True`` uses ``T = c_b theta + T0`` (eq:torqueLin, slope ``c_b``);
+    otherwise the slope of eq:torque at ``Omega0`` (negative: velocity weakening).
+    """
+    p = _lp(lp)
+    fp = FrictionParameters() if friction is None else friction
+    Kp, Ki = check_finite("Kp", Kp), check_finite("Ki", Ki)
+    omega0 = check_finite("omega0", omega0)
+    dT = fp.c_b if linear_torque else _friction_slope(omega0, fp)
+    return np.array(
+        [
+            [0.0, 1.0, -1.0, 0.0],
+            [-p.k / p.I_r, -(p.lambda_r + p.d_r + Kp) / p.I_r, p.lambda_r / p.I_r, -Ki / p.I_r],
+            [p.k / p.I_b, p.lambda_b / p.I_b, -(p.lambda_b + p.d_b + dT) / p.I_b, 0.0],
+            [0.0, 1.0, 0.0, 0.0],
+        ]
+    )
+
+
+def stability_margin(Kp: float, Ki: float, omega0: float = 5.0, **kw) -> float:
+    """Largest real part of the eigenvalues of :func:`closed_loop_matrix` (< 0: stable)."""
+    return float(np.max(np.linalg.eigvals(closed_loop_matrix(Kp, Ki, omega0, **kw)).real))
+
+
+@dataclass(frozen=True, eq=False)
+class LumpedResult:
+    """A run of the lumped closed loop: ``z1`` is the bit speed ``omega_b``."""
+
+    t: NDArray[np.float64]
+    theta: NDArray[np.float64]
+    omega_r: NDArray[np.float64]
+    z1: NDArray[np.float64]
+    z2: NDArray[np.float64]
+    friction: NDArray[np.float64]
+    stuck: NDArray[np.bool_]
+    stick_intervals: NDArray[np.float64]
+    omega0: float
+    Kp: float
+    Ki: float
+    linear: bool
+    energy: None = field(default=None, repr=False)
+
+    def limit_cycle_stats(self, window: float = 1.0 / 3.0) -> LimitCycleStats:
+        """Same statistics as :func:`drilltutor.simulate.limit_cycle_stats` (no energy)."""
+        return limit_cycle_stats(self, window)  # type: ignore[arg-type]
+
+
+def simulate_lumped(
+    omega0: float = 5.0,
+    Kp: float | None = None,
+    Ki: float | None = None,
+    *,
+    kp: float = 1e-3,
+    ki: float = 10.0,
+    t_end: float = 100.0,
+    x0: ArrayLike | None = None,
+    linear: bool = False,
+    lp: LumpedParameters | None = None,
+    friction: FrictionParameters | None = None,
+    params: NormalizedParameters | None = None,
+    n_out: int = 4001,
+    rtol: float = 1e-9,
+) -> LumpedResult:
+    """Simulate the lumped closed loop (true stick phase unless ``linear``).
+
+    ``Kp``/``Ki`` are physical gains; by default they are the DPM gains ``kp``, ``ki``
+    mapped through :func:`physical_gains`.  ``x0 = (theta, omega_r, omega_b, z2)``
+    (default: rest).
+    """
+    p = _lp(lp)
+    fp = FrictionParameters() if friction is None else friction
+    omega0 = check_finite("omega0", omega0)
+    t_end = check_finite("t_end", t_end)
+    if t_end <= 0:
+        raise ValueError(f"t_end must be > 0, got {t_end}")
+    if Kp is None or Ki is None:
+        Kp_m, Ki_m = physical_gains(kp, ki, params)
+        Kp = Kp_m if Kp is None else Kp
+        Ki = Ki_m if Ki is None else Ki
+    Kp, Ki = check_finite("Kp", Kp), check_finite("Ki", Ki)
+    if Kp < 0:
+        raise ValueError(f"Kp must be >= 0, got {Kp}")
+    y = np.zeros(4) if x0 is None else np.asarray(x0, dtype=float).copy()
+    if y.shape != (4,) or not np.all(np.isfinite(y)):
+        raise ValueError("x0 must be 4 finite values (theta, omega_r, omega_b, z2)")
+    if not isinstance(n_out, int) or n_out < 3:
+        raise ValueError("n_out must be an integer >= 3")
+    T0 = float(T_nl(omega0, fp))
+    bound = fp.T_sb * fp.mu_sb
+
+    def Tn(wb, mode):
+        if linear:
+            return T0
+        return mode * fp.T_sb * (fp.mu_cb + (fp.mu_sb - fp.mu_cb) * np.exp(-fp.gamma_b * mode * wb))
+
+    def drive(y):  # torque on the stuck bit from the string
+        return p.lambda_b * y[1] + p.k * y[0]
+
+    def rhs(t, y, mode):
+        th, wr, wb, z2 = y
+        u1 = -Kp * (wr - omega0) - Ki * z2
+        dwr = (u1 - p.lambda_r * (wr - wb) - p.k * th - p.d_r * wr) / p.I_r
+        if mode == 0:
+            dwb = 0.0
+        else:
+            dwb = -p.lambda_b * (wb - wr) + p.k * th - p.d_b * wb - fp.c_b * wb - Tn(wb, mode)
+            dwb /= p.I_b
+        return [wr - wb, dwr, dwb, wr - omega0]
+
+    t_eval = np.linspace(0.0, t_end, n_out)
+    if linear:
+        mode = 1
+    elif y[2] != 0:
+        mode = int(np.sign(y[2]))
+    else:
+        _, st = stick_torque(drive(y), fp)
+        mode = 0 if bool(st) else int(np.sign(drive(y)))
+    ts, ys, modes, events = [], [], [], []
+    if mode == 0:
+        events.append((0.0, "stick"))
+    t = 0.0
+    for _ in range(100000):
+        if linear:
+            evs = []
+        elif mode == 0:
+
+            def ev(t, y, *_):
+                return abs(drive(y)) - bound
+
+            ev.terminal, ev.direction = True, 1
+            evs = [ev]
+        else:
+
+            def ev(t, y, *_, m=mode):
+                return y[2] * m
+
+            ev.terminal, ev.direction = True, -1
+            evs = [ev]
+        te = t_eval[(t_eval >= t) & (t_eval <= t_end)]
+        sol = solve_ivp(
+            rhs,
+            (t, t_end),
+            y,
+            t_eval=te,
+            events=evs,
+            args=(mode,),
+            rtol=rtol,
+            atol=1e-9,
+            method="RK45",
+            max_step=0.05,
+        )
+        ts.append(sol.t)
+        ys.append(sol.y)
+        modes.append(np.full(sol.t.size, mode))
+        if sol.status != 1:
+            break
+        t = float(sol.t_events[0][0])
+        y = sol.y_events[0][0].copy()
+        if mode == 0:
+            mode = int(np.sign(drive(y)))
+            events.append((t, "slip"))
+        else:
+            y[2] = 0.0
+            _, st = stick_torque(drive(y), fp)
+            mode = 0 if bool(st) else int(np.sign(drive(y)))
+            events.append((t, "stick" if mode == 0 else "reverse"))
+    tt = np.concatenate(ts)
+    Y = np.concatenate(ys, axis=1)
+    M = np.concatenate(modes)
+    stuck = M == 0
+    Y[2, stuck] = 0.0
+    F = np.where(
+        stuck, drive(Y), np.array([Tn(w, m) if m else 0.0 for w, m in zip(Y[2], M, strict=True)])
+    )
+    iv = []
+    start = None
+    for te_, kind in events:
+        if kind == "stick" and start is None:
+            start = te_
+        elif kind == "slip" and start is not None:
+            iv.append((start, te_))
+            start = None
+    if start is not None:
+        iv.append((start, float(tt[-1])))
+    return LumpedResult(
+        t=tt,
+        theta=Y[0],
+        omega_r=Y[1],
+        z1=Y[2],
+        z2=Y[3],
+        friction=F,
+        stuck=stuck,
+        stick_intervals=np.asarray(iv, dtype=float).reshape(-1, 2),
+        omega0=omega0,
+        Kp=Kp,
+        Ki=Ki,
+        linear=bool(linear),
+    )

@@ -1,0 +1,227 @@
+"""Figures of the model chapters: lumped runs, distributed runs, Bode diagrams, sweeps."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from ..frequency import BodeData, phase_crossings
+from ..simulate import SimulationResult, SweepResult
+
+__all__ = [
+    "lumped_figure",
+    "run_figure",
+    "runs_figure",
+    "energy_figure",
+    "bode_figure",
+    "bifurcation_figure",
+    "profiles_figure",
+    "profile_animation_html",
+]
+
+
+def _shade_sticks(ax, intervals, label=True):
+    for k, (a, b) in enumerate(np.asarray(intervals).reshape(-1, 2)):
+        ax.axvspan(a, b, color="0.85", lw=0, label="stuck" if (label and k == 0) else None)
+
+
+def lumped_figure(result, *, title: str | None = None) -> Figure:
+    """Bit and table speeds of a lumped run (stick phases shaded)."""
+    fig = Figure(figsize=(7.5, 3.6))
+    ax = fig.add_subplot()
+    _shade_sticks(ax, result.stick_intervals)
+    ax.plot(result.t, result.z1, color="C3", lw=1.3, label=r"bit $\dot\Phi_b$")
+    ax.plot(result.t, result.omega_r, color="C0", lw=1.0, label=r"table $\dot\Phi_r$")
+    ax.axhline(result.omega0, color="k", ls=":", lw=1, label=r"$\Omega_0$")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("angular speed [rad/s]")
+    ax.set_title(title or "Lumped model under the PI")
+    ax.legend(loc="upper right", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def run_figure(
+    result: SimulationResult,
+    *,
+    title: str | None = None,
+    show_top: bool = True,
+    energy: bool = True,
+) -> Figure:
+    """``z1 = phi_t(1, t)`` (and ``phi_t(0, t)``) of one distributed run, energy below."""
+    fig = Figure(figsize=(7.5, 5.2 if energy and result.energy is not None else 3.6))
+    rows = 2 if energy and result.energy is not None else 1
+    ax = fig.add_subplot(rows, 1, 1)
+    _shade_sticks(ax, result.stick_intervals)
+    ax.plot(result.t, result.z1, color="C3", lw=1.2, label=r"bit $z_1 = \phi_t(1,t)$")
+    if show_top:
+        ax.plot(result.t, result.phi_t0, color="C0", lw=0.9, label=r"top $\phi_t(0,t)$")
+    ax.axhline(result.omega0, color="k", ls=":", lw=1, label=r"$\Omega_0$")
+    ax.set_ylabel("angular speed [rad/s]")
+    ax.legend(loc="upper right", fontsize=8)
+    ax.set_title(title or f"$\\Omega_0$ = {result.omega0:g}, scheme {result.scheme}")
+    if rows == 2:
+        ax2 = fig.add_subplot(2, 1, 2, sharex=ax)
+        ax2.semilogy(result.t, np.maximum(result.energy, 1e-300), color="C2")
+        ax2.set_ylabel(r"$\Vert X - X_\infty\Vert_H^2$")
+        ax.tick_params(labelbottom=False)
+        ax2.set_xlabel("t [s]")
+    else:
+        ax.set_xlabel("t [s]")
+    fig.tight_layout()
+    return fig
+
+
+def runs_figure(
+    runs: Mapping[str, SimulationResult],
+    *,
+    t_range: tuple[float, float] | None = None,
+    title: str | None = None,
+    omega0: float | None = None,
+) -> Figure:
+    """Several runs' ``z1`` overlaid (e.g. schemes or time steps side by side)."""
+    fig = Figure(figsize=(7.5, 3.8))
+    ax = fig.add_subplot()
+    for k, (label, r) in enumerate(runs.items()):
+        sel = slice(None)
+        if t_range is not None:
+            sel = (r.t >= t_range[0]) & (r.t <= t_range[1])
+        ax.plot(r.t[sel], r.z1[sel], lw=1.1, color=f"C{k}", label=label)
+    if omega0 is not None:
+        ax.axhline(omega0, color="k", ls=":", lw=1)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel(r"$z_1 = \phi_t(1,t)$ [rad/s]")
+    ax.legend(fontsize=8, loc="upper right")
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    return fig
+
+
+def energy_figure(runs: Mapping[str, SimulationResult], *, title: str | None = None) -> Figure:
+    """``||X - X_inf||_H^2`` of several runs on a log scale (fig:energyLin / fig:energy)."""
+    fig = Figure(figsize=(7.5, 3.6))
+    ax = fig.add_subplot()
+    for k, (label, r) in enumerate(runs.items()):
+        if r.energy is None:
+            continue
+        ax.semilogy(r.t, np.maximum(r.energy, 1e-300), color=f"C{k}", lw=1.1, label=label)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel(r"$\Vert X - X_\infty\Vert_H^2$")
+    ax.legend(fontsize=8)
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    return fig
+
+
+def bode_figure(
+    data: Mapping[str, BodeData], *, crossings_of: str | None = "DPM", fn=None
+) -> Figure:
+    """fig:bodeModels: magnitude and unwrapped phase; ``-180`` crossings of one model marked.
+
+    ``fn`` is the transfer function of ``data[crossings_of]`` (to locate the crossings)."""
+    fig = Figure(figsize=(7.5, 6.0))
+    ax1 = fig.add_subplot(2, 1, 1)
+    ax2 = fig.add_subplot(2, 1, 2, sharex=ax1)
+    styles = {
+        "DPM": ("C0", "-"),
+        "LPM": ("C3", "--"),
+        "LPM2": ("C2", ":"),
+        "DPM (consistent)": ("C1", "-"),
+    }
+    for name, d in data.items():
+        color, ls = styles.get(name, (None, "-"))
+        ax1.semilogx(d.omega, d.magnitude_db, color=color, ls=ls, label=d.name)
+        ax2.semilogx(d.omega, d.phase_deg, color=color, ls=ls, label=d.name)
+    if crossings_of is not None and fn is not None and crossings_of in data:
+        d = data[crossings_of]
+        cr = phase_crossings(fn, d.omega)
+        ph = np.interp(cr, d.omega, d.phase_deg)
+        ax2.plot(cr, ph, "k.", ms=5, label=f"{d.name} crosses -180 (mod 360)")
+    ax1.set_ylabel("magnitude [dB]")
+    ax2.set_ylabel("phase [deg]")
+    ax2.set_xlabel(r"$\omega$ [rad/s]")
+    ax1.legend(fontsize=8)
+    ax2.legend(fontsize=8, loc="lower left")
+    ax1.grid(True, which="both", lw=0.3)
+    ax2.grid(True, which="both", lw=0.3)
+    ax1.tick_params(labelbottom=False)
+    fig.tight_layout()
+    return fig
+
+
+def bifurcation_figure(sweep: SweepResult, *, title: str | None = None) -> Figure:
+    """Local maxima and minima of ``z1`` over the final window against ``Omega0``."""
+    fig = Figure(figsize=(7.5, 4.0))
+    ax = fig.add_subplot()
+    for om, pk, tr in zip(sweep.omega0, sweep.peaks, sweep.troughs, strict=True):
+        ax.plot(np.full(pk.size, om), pk, "C3.", ms=3)
+        ax.plot(np.full(tr.size, om), tr, "C0.", ms=3)
+    ax.plot(sweep.omega0, sweep.omega0, "k:", lw=1, label=r"$z_1 = \Omega_0$")
+    ax.plot([], [], "C3.", label="local maxima of $z_1$")
+    ax.plot([], [], "C0.", label="local minima of $z_1$")
+    ax.set_xlabel(r"$\Omega_0$ [rad/s]")
+    ax.set_ylabel(r"$z_1$ over the last third [rad/s]")
+    ax.legend(fontsize=8, loc="upper left")
+    ax.set_title(title or "Bifurcation diagram of the closed loop")
+    fig.tight_layout()
+    return fig
+
+
+def profiles_figure(result: SimulationResult, times: Sequence[float]) -> Figure:
+    """``phi_t(x, t)`` and ``phi_x(x, t)`` along the pipe at a few saved times."""
+    x, pt_times, pt, px = result.phi_profiles()
+    fig = Figure(figsize=(7.5, 4.6))
+    a1 = fig.add_subplot(2, 1, 1)
+    a2 = fig.add_subplot(2, 1, 2, sharex=a1)
+    for k, t in enumerate(times):
+        i = int(np.argmin(np.abs(pt_times - t)))
+        a1.plot(x, pt[i], color=f"C{k}", label=f"t = {pt_times[i]:.2f} s")
+        a2.plot(x, px[i], color=f"C{k}")
+    a1.set_ylabel(r"$\phi_t(x,t)$ [rad/s]")
+    a2.set_ylabel(r"$\phi_x(x,t)$ [rad]")
+    a2.set_xlabel("x (0: rotary table, 1: bit)")
+    a1.legend(fontsize=8, ncol=2)
+    a1.tick_params(labelbottom=False)
+    fig.tight_layout()
+    return fig
+
+
+def profile_animation_html(
+    result: SimulationResult, *, frames: int = 60, fps: int = 10, dpi: int = 60
+) -> str:
+    """A kernel-free animation (``to_jshtml``) of ``phi_t(x, t)`` travelling along the pipe.
+
+    Uses the saved profiles (run with ``profile_every``); ``frames`` are picked evenly.
+    """
+    from matplotlib.animation import FuncAnimation
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    x, times, pt, px = result.phi_profiles()
+    if times.size < 2:
+        raise ValueError("the run saved fewer than 2 profiles; simulate with profile_every")
+    idx = np.unique(np.linspace(0, times.size - 1, min(frames, times.size)).astype(int))
+    fig = Figure(figsize=(6.0, 3.0), dpi=dpi)
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    lo, hi = float(np.min(pt[idx])), float(np.max(pt[idx]))
+    pad = 0.05 * (hi - lo + 1e-9)
+    ax.set_ylim(lo - pad, hi + pad)
+    ax.set_xlim(0, 1)
+    ax.axhline(result.omega0, color="k", ls=":", lw=1)
+    (line,) = ax.plot(x, pt[idx[0]], color="C3", lw=2)
+    txt = ax.set_title("")
+    ax.set_xlabel("x (0: rotary table, 1: bit)")
+    ax.set_ylabel(r"$\phi_t(x,t)$ [rad/s]")
+    fig.tight_layout()
+
+    def update(k):
+        line.set_ydata(pt[idx[k]])
+        txt.set_text(f"t = {times[idx[k]]:.2f} s")
+        return (line, txt)
+
+    anim = FuncAnimation(fig, update, frames=len(idx), interval=1000 / fps, blit=False)
+    return anim.to_jshtml(fps=fps, default_mode="loop")

@@ -1,0 +1,115 @@
+"""Figures of ``drilltutor reproduce`` that no topic module draws: tables as images, the
+time series of fig:numericalSimulations and the Bode diagram fig:bodeModels."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+from matplotlib.figure import Figure
+
+__all__ = ["table_figure", "simulation_figure", "bode_figure", "comparison_figure"]
+
+
+def _cell(v: Any) -> str:
+    if isinstance(v, (float, np.floating)):
+        return "-" if not np.isfinite(v) else f"{float(v):.4g}"
+    return str(v)
+
+
+def table_figure(rows: Sequence[Sequence[Any]], *, title: str = "",
+                 col_widths: Sequence[float] | None = None) -> Figure:
+    """A table (first row = header) rendered as an image; floats to 4 significant digits."""
+    if len(rows) < 2:
+        raise ValueError("rows must hold a header and at least one row")
+    head, *body = rows
+    text = [[_cell(v) for v in r] for r in body]
+    width = max(6.0, 1.6 * len(head))
+    fig = Figure(figsize=(width, 0.6 + 0.32 * (len(body) + 1)))
+    ax = fig.add_subplot()
+    ax.axis("off")
+    tab = ax.table(cellText=text, colLabels=[str(h) for h in head], loc="center",
+                   cellLoc="left", colWidths=col_widths)
+    tab.auto_set_font_size(False)
+    tab.set_fontsize(8)
+    if col_widths is None:
+        tab.auto_set_column_width(list(range(len(head))))
+    tab.scale(1.0, 1.25)
+    for (r, _c), cell in tab.get_celld().items():
+        if r == 0:
+            cell.set_text_props(weight="bold")
+            cell.set_facecolor("0.9")
+    if title:
+        ax.set_title(title, fontsize=10)
+    return fig
+
+
+def simulation_figure(runs: Mapping[str, Any], *, title: str = "") -> Figure:
+    """Bit speed ``z1`` (top) and top speed ``phi_t(0, t)`` (bottom) of simulation results
+    (:class:`drilltutor.simulate.SimulationResult`), stick phases shaded."""
+    if not runs:
+        raise ValueError("runs must not be empty")
+    fig = Figure(figsize=(7.5, 4.8))
+    ax, ax2 = fig.subplots(2, 1, sharex=True, height_ratios=[2, 1])
+    for k, (label, r) in enumerate(runs.items()):
+        t = np.asarray(r.t)
+        for name, y in (("z1", r.z1), ("phi_t0", r.phi_t0)):
+            if not np.all(np.isfinite(y)):
+                raise ValueError(f"run {label!r}: {name} contains non-finite values")
+        ax.plot(t, r.z1, lw=0.9, color=f"C{k}", label=label)
+        ax2.plot(t, r.phi_t0, lw=0.9, color=f"C{k}")
+        si = np.asarray(r.stick_intervals).reshape(-1, 2)
+        for a, b in si:
+            ax.axvspan(a, b, color=f"C{k}", alpha=0.08, lw=0)
+    om = next(iter(runs.values())).omega0
+    ax.axhline(om, color="0.4", ls=":", lw=0.8, label=rf"$\Omega_0 = {om:g}$")
+    ax.set_ylabel(r"bit speed $z_1 = \phi_t(1, t)$")
+    ax2.set_ylabel(r"$\phi_t(0, t)$")
+    ax2.set_xlabel("t [s]")
+    ax.legend(fontsize=7, loc="upper right")
+    for a in (ax, ax2):
+        a.grid(alpha=0.3)
+    if title:
+        ax.set_title(title, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def bode_figure(w: Sequence[float], responses: Mapping[str, Sequence[complex]], *,
+                marker: float | None = None, marker_label: str = "") -> Figure:
+    """fig:bodeModels: magnitude [dB] and phase [deg] of frequency responses on one grid."""
+    w = np.asarray(w, dtype=float)
+    if w.ndim != 1 or w.size < 2 or not np.all(np.isfinite(w)) or np.any(w <= 0):
+        raise ValueError("w must be a 1-D grid of positive finite frequencies")
+    fig = Figure(figsize=(7.5, 5.2))
+    ax, ax2 = fig.subplots(2, 1, sharex=True)
+    for k, (label, H) in enumerate(responses.items()):
+        H = np.asarray(H, dtype=complex)
+        if H.shape != w.shape or not np.all(np.isfinite(H)) or np.any(H == 0):
+            raise ValueError(f"response {label!r} must be finite, nonzero, one value per w")
+        ax.semilogx(w, 20 * np.log10(np.abs(H)), color=f"C{k}", label=label)
+        ax2.semilogx(w, np.degrees(np.unwrap(np.angle(H))), color=f"C{k}")
+    if marker is not None:
+        for a in (ax, ax2):
+            a.axvline(marker, color="0.4", ls="--", lw=0.8)
+        ax.plot([], [], color="0.4", ls="--", lw=0.8, label=marker_label or f"{marker:.3g}")
+    ax2.axhline(-180, color="0.6", ls=":", lw=0.8)
+    ax.set_ylabel("magnitude [dB]")
+    ax2.set_ylabel("phase [deg]")
+    ax2.set_xlabel(r"$\omega$ [rad/s]")
+    ax.legend(fontsize=7)
+    for a in (ax, ax2):
+        a.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+def comparison_figure(comparisons: Sequence[Any], *, title: str = "") -> Figure:
+    """Paper vs drilltutor (:class:`drilltutor.report.PaperComparison` list) as a table."""
+    rows: list[list[Any]] = [["key", "form", "paper", "ours", "agrees"]]
+    for c in comparisons:
+        ours = "error" if c.error else c.ours
+        rows.append([c.key, c.form[:48], c.paper, "-" if ours is None else ours,
+                     {True: "yes", False: "no", None: "-"}[c.agrees]])
+    return table_figure(rows, title=title, col_widths=[0.26, 0.42, 0.12, 0.1, 0.06])

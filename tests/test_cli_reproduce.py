@@ -1,0 +1,132 @@
+"""Tests for ``drilltutor reproduce`` (drilltutor.cli.reproduce)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from drilltutor import report
+from drilltutor.cli import main
+from drilltutor.cli import reproduce as rp
+
+PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+def _numbers(outdir):
+    return json.loads((outdir / "numbers.json").read_text())
+
+
+def test_reproduce_subset_writes_files_and_numbers(tmp_path, capsys):
+    out = tmp_path / "out"
+    argv = ["reproduce", str(out), "--quick", "--no-progress", "--json",
+            "--only", "tab:normParameters,fig:torque,fig:bodeModels"]
+    assert main(argv) == 0
+    result = json.loads(capsys.readouterr().out)
+    names = {p.name for p in out.iterdir()}
+    assert names == {"tab_normParameters.csv", "tab_normParameters.png", "fig_torque.png",
+                     "fig_bodeModels.png", "numbers.json"}
+    for n in names - {"numbers.json", "tab_normParameters.csv"}:
+        assert (out / n).read_bytes()[:8] == PNG_MAGIC
+    assert sorted(result["files"]) == sorted(str(out / n) for n in names)
+    js = _numbers(out)
+    assert js["errors"] == [] and js["figure_errors"] == [] and js["quick"] is True
+    keys = {c["key"] for c in js["comparisons"]}
+    expected = set(report.ITEMS["tab:normParameters"][1]) | set(report.ITEMS["fig:bodeModels"][1])
+    assert keys == expected
+    for c in js["comparisons"]:
+        assert set(c) >= {"key", "description", "paper", "ours", "unit", "form", "reason",
+                          "agrees", "error"}
+    csv_text = (out / "tab_normParameters.csv").read_text().splitlines()
+    assert csv_text[0].startswith("parameter,") and len(csv_text) == 9
+
+
+def test_reproduce_table_output(tmp_path, capsys):
+    assert main(["reproduce", str(tmp_path), "--quick", "--no-progress",
+                 "--only", "tab:normParameters"]) == 0
+    text = capsys.readouterr().out
+    assert "tab:normParameters/g" in text and "agrees to printed digits" in text
+    assert "numbers.json" in text
+
+
+def test_failed_item_is_recorded_and_exit_nonzero(tmp_path, monkeypatch, capsys):
+    def boom(res):
+        raise RuntimeError("no solver today")
+
+    keys = report.ITEMS["fig:bodeModels"][1]
+    monkeypatch.setitem(report.ITEMS, "fig:bodeModels", (boom, keys))
+    code = main(["reproduce", str(tmp_path), "--quick", "--no-progress",
+                 "--only", "fig:torque,fig:bodeModels"])
+    assert code == 1
+    assert "failed" in capsys.readouterr().err
+    js = _numbers(tmp_path)
+    assert {e["key"] for e in js["errors"]} == set(keys)
+    assert all("no solver today" in e["error"] for e in js["errors"])
+    assert [e["figure"] for e in js["figure_errors"]] == ["fig:bodeModels"]
+    assert "depends on failed item" in js["figure_errors"][0]["error"]
+    assert (tmp_path / "fig_torque.png").exists()  # the other steps still ran
+    assert not (tmp_path / "fig_bodeModels.png").exists()
+
+
+def test_failed_figure_is_recorded(tmp_path, monkeypatch):
+    def bad_figure(items, res, out):
+        raise ValueError("NaN would reach the plot")
+
+    monkeypatch.setitem(rp.STEPS, "fig:torque", bad_figure)
+    code = main(["reproduce", str(tmp_path), "--quick", "--no-progress", "--json",
+                 "--only", "fig:torque,tab:normParameters"])
+    assert code == 1
+    js = _numbers(tmp_path)
+    assert js["errors"] == []
+    assert js["figure_errors"] == [{"figure": "fig:torque",
+                                    "error": "ValueError: NaN would reach the plot"}]
+    assert (tmp_path / "tab_normParameters.png").exists()
+
+
+@pytest.mark.parametrize("extra, word", [
+    (["--only", "fig:nope"], "unknown item"),
+    (["--workers", "0"], "workers"),
+])
+def test_bad_arguments(tmp_path, extra, word, capsys):
+    assert main(["reproduce", str(tmp_path), "--quick", "--no-progress", *extra]) == 2
+    err = capsys.readouterr().err
+    assert word in err and "Traceback" not in err
+
+
+def test_outdir_is_a_file(tmp_path, capsys):
+    f = tmp_path / "file.txt"
+    f.write_text("x")
+    assert main(["reproduce", str(f), "--quick", "--only", "fig:torque"]) == 2
+    assert "OUTDIR" in capsys.readouterr().err
+
+
+@pytest.mark.slow
+def test_reproduce_quick_everything(tmp_path, capsys):
+    assert main(["reproduce", str(tmp_path), "--quick", "--no-progress", "--json"]) == 0
+    result = json.loads(capsys.readouterr().out)
+    expected = {"numbers.json", "tab_normParameters.csv", "tab_normParameters.png",
+                "tab_alpha.csv", "tab_alpha.png"}
+    expected |= {f"fig_{s.split(':')[1]}.png" for s in rp.STEPS if s.startswith("fig:")}
+    assert {p.name for p in tmp_path.iterdir()} == expected
+    assert len(result["files"]) == len(expected)
+    js = _numbers(tmp_path)
+    assert js["errors"] == [] and js["figure_errors"] == []
+    assert {c["key"] for c in js["comparisons"]} == set(report.paper_keys())
+    json.dumps(js, allow_nan=False)  # plain JSON
+    assert js["summary"]["n"] == len(js["comparisons"])
+    for c in js["comparisons"]:
+        assert c["reason"] and c["form"] and c["error"] is None
+        if c["agrees"] is False:
+            assert c["reason"].startswith(("differs", "ours not finite"))
+        if c["agrees"] is True and isinstance(c["paper"], float):
+            assert report.agrees_to_printed(c["paper"], c["ours"])
+    # known reproductions: the paper's first-order scheme gives the printed stick-slip
+    # frequency; 2 mu_max is the printed tau0 limit; tab:alpha's printed form
+    by = {(c["key"], c["form"]): c for c in js["comparisons"]}
+    assert by[("fig:smallOmega0/frequency_hz", "paper scheme (first order)")]["agrees"]
+    assert by[("fig:xboundOrder/tau0_max", "2 mu_max (eq:alphamax)")]["agrees"]
+    alpha = [c for c in js["comparisons"]
+             if c["key"].startswith("tab:alpha/") and c["form"].startswith("printed")]
+    assert len(alpha) == 5 and all(c["agrees"] for c in alpha)
+    assert set(js["timings_s"]["items"]) == set(report.ITEMS)
+    assert set(js["timings_s"]["figures"]) == set(rp.STEPS)
