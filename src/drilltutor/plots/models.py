@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from collections.abc import Mapping, Sequence
 
 import numpy as np
@@ -224,4 +225,7 @@ def profile_animation_html(
         return (line, txt)
 
     anim = FuncAnimation(fig, update, frames=len(idx), interval=1000 / fps, blit=False)
-    return anim.to_jshtml(fps=fps, default_mode="loop")
+    html = anim.to_jshtml(fps=fps, default_mode="loop")
+    # matplotlib links Font Awesome 4 from a CDN for the buttons; the book is offline and
+    # its theme already serves Font Awesome (whose CSS keeps the old icon names)
+    return re.sub(r"<link[^>]*font-awesome[^>]*>", "", html)
