@@ -62,3 +62,4 @@ sphinx:
       use_fullscreen_button: false
     suppress_warnings: ["mystnb.unknown_mime_type"]
     nb_merge_streams: true
+    nb_render_markdown_format: myst

@@ -31,12 +31,24 @@ def test_identity_other_parameters():
     assert chk.rel_error < 1e-12
 
 
-def test_identity_printed_D_fails():
-    """The printed D_N (c M_N, -gamma_t/2, ell transposed) violates the exact derivative."""
+@pytest.mark.parametrize("reading", ["defTheo", "appendix"])
+def test_identity_printed_D_fails(reading):
+    """The printed D_N (c M_N, -gamma_t/2; ell as in eq:defTheo or the Appendix) is wrong."""
     m = t1.build_matrices(P0, 1e-3, 10.0, 3)
-    chk = t1.lyapunov_identity(P0, 1e-3, 10.0, 3, D=t1.printed_D_N(m))
+    chk = t1.lyapunov_identity(P0, 1e-3, 10.0, 3, D=t1.printed_D_N(m, reading))
     assert chk.rel_error > 1e-3
     assert chk.dZ_error > 1e-3
+    with pytest.raises(ValueError, match="reading"):
+        t1.printed_D_N(m, "other")
+
+
+def test_defTheo_reading_differs_only_by_factor_c_when_undamped():
+    """With gamma_t = 0 the eq:defTheo reading is c times the derived M_N, for every N."""
+    p = normalize(PhysicalParameters(gamma_t=0.0))
+    for N in (1, 4):
+        m = t1.build_matrices(p, 1e-3, 10.0, N)
+        np.testing.assert_allclose(t1.printed_D_N(m)[2:], m.c * m.D_N[2:], atol=1e-12)
+        assert not np.allclose(t1.printed_D_N(m, "appendix")[2:], m.c * m.D_N[2:])
 
 
 def test_printed_D_equals_derived_after_undoing_typos():

@@ -28,7 +28,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
 from .lumped import H_LPM, H_LPM2
-from .parameters import LumpedParameters, NormalizedParameters, normalize
+from .parameters import LumpedParameters, NormalizedParameters, as_normalized
 
 __all__ = [
     "H_DPM_normalized",
@@ -42,19 +42,11 @@ __all__ = [
 ]
 
 
-def _p(params: NormalizedParameters | None) -> NormalizedParameters:
-    if params is None:
-        return normalize()
-    if not isinstance(params, NormalizedParameters):
-        raise TypeError("params must be NormalizedParameters (see drilltutor.normalize)")
-    return params
-
-
 def H_DPM_normalized(
     s: ArrayLike, params: NormalizedParameters | None = None
 ) -> NDArray[np.complex128]:
     """``phi(1) / u1_tilde`` of the linearised torsional DPM with ``T = 0``."""
-    p = _p(params)
+    p = as_normalized(params)
     s = np.asarray(s, dtype=complex)
     if np.any(s == 0):
         raise ValueError("s = 0 is a pole of H_DPM (integrator); use dpm_speed_dc_gain")
@@ -67,13 +59,13 @@ def H_DPM_normalized(
 
 def H_DPM(s: ArrayLike, params: NormalizedParameters | None = None) -> NDArray[np.complex128]:
     """``Phi(L) / u1`` in rad / (N m): ``u_scale * H_DPM_normalized``."""
-    p = _p(params)
+    p = as_normalized(params)
     return p.u_scale * H_DPM_normalized(s, p)
 
 
 def dpm_speed_dc_gain(params: NormalizedParameters | None = None) -> float:
     """``lim_{s -> 0} s H_DPM(s) = u_scale / (g + gamma_t / c^2)`` (steady bit speed per N m)."""
-    p = _p(params)
+    p = as_normalized(params)
     return p.u_scale / (p.g + p.gamma_t / p.c**2)
 
 
@@ -119,7 +111,7 @@ def bode_models(
     lp: LumpedParameters | None = None,
 ) -> dict[str, BodeData]:
     """fig:bodeModels: Bode data of ``H_DPM``, ``H_LPM`` and ``H_LPM2`` (u1 -> bit angle)."""
-    p = _p(params)
+    p = as_normalized(params)
     w = np.logspace(-2, 2, 20001) if omega is None else np.asarray(omega, dtype=float)
     return {
         "DPM": bode(lambda s: H_DPM(s, p), w, "H_DPM"),

@@ -229,7 +229,8 @@ def normalize(
     )
 
 
-def _as_normalized(params: NormalizedParameters | None) -> NormalizedParameters:
+def as_normalized(params: NormalizedParameters | None) -> NormalizedParameters:
+    """``params``, or the paper's normalised set for ``None``; ``TypeError`` otherwise."""
     if params is None:
         return normalize()
     if not isinstance(params, NormalizedParameters):
@@ -243,7 +244,7 @@ def mu_max(params: NormalizedParameters | None = None, kp: float = 1e-3) -> floa
     ``mu_max = (c / 2) log |(1 + c (g + kp)) / (1 - c (g + kp))|``.  Returns ``inf`` when
     ``c (g + kp) = 1`` (the reflection at the top vanishes).
     """
-    params = _as_normalized(params)
+    params = as_normalized(params)
     kp = check_finite("kp", kp)
     c = params.c
     a = c * (params.g + kp)
@@ -257,14 +258,14 @@ def kp_delay_bound(params: NormalizedParameters | None = None) -> float:
 
     ``kp <= (|1 + c g| - |1 - c g|) / (2 c)``, which equals ``g`` when ``c g < 1``.
     """
-    params = _as_normalized(params)
+    params = as_normalized(params)
     c, g = params.c, params.g
     return (abs(1.0 + c * g) - abs(1.0 - c * g)) / (2.0 * c)
 
 
 def delay_robust(params: NormalizedParameters | None, kp: float) -> bool:
     """Hale's condition ``|1 - c g| / |1 + c g| + 2 |c kp| / |1 + c g| < 1`` (sec:kp)."""
-    params = _as_normalized(params)
+    params = as_normalized(params)
     kp = check_finite("kp", kp)
     c, g = params.c, params.g
     return abs(1 - c * g) / abs(1 + c * g) + 2 * abs(c * kp) / abs(1 + c * g) < 1.0

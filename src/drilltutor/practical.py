@@ -1195,7 +1195,8 @@ def typo_study(
     """``X_bound`` (paper's form and eps) with the printed typos of eq:defTheo put back.
 
     Variants: derived matrices; ``D_N = [J_N; c M_N]`` (printed extra ``c``); ``L_N`` with
-    ``- gamma_t / 2`` (printed sign); ``ell`` transposed (Appendix index order); all three.
+    ``- gamma_t / 2`` (printed sign); both, as eq:defTheo prints them; ``ell`` transposed
+    (the Appendix's derivative rule); all of them.
     Evidence for the errata: none of them produces the printed ``X_bound = 28``.
     """
     from dataclasses import replace
@@ -1221,8 +1222,9 @@ def typo_study(
         "derived (drilltutor)": (False, False, False),
         "printed c M_N in D_N": (True, False, False),
         "printed -gamma_t/2 in L_N": (False, True, False),
-        "printed ell index order": (False, False, True),
-        "all three printed typos": (True, True, True),
+        "as printed in eq:defTheo (c and sign)": (True, True, False),
+        "Appendix ell order (transposed)": (False, False, True),
+        "eq:defTheo slips + Appendix order": (True, True, True),
     }
     out = {}
     for label, flags in cases.items():

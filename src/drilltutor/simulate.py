@@ -49,7 +49,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .friction import T_nl as _T_nl
-from .parameters import NormalizedParameters, check_finite, check_gains, normalize
+from .parameters import NormalizedParameters, as_normalized, check_finite, check_gains
 
 __all__ = [
     "SCHEMES",
@@ -85,14 +85,6 @@ IC_KINDS: tuple[str, ...] = ("rest", "equilibrium", "perturbed", "energy")
 
 
 # --------------------------------------------------------------------------- parameters
-def _params(params: NormalizedParameters | None) -> NormalizedParameters:
-    if params is None:
-        return normalize()
-    if not isinstance(params, NormalizedParameters):
-        raise TypeError("params must be NormalizedParameters (see drilltutor.normalize)")
-    return params
-
-
 def _check_cells(cells: int) -> int:
     if isinstance(cells, bool) or not isinstance(cells, numbers.Integral):
         raise TypeError(f"cells must be an integer >= 2, got {cells!r}")
@@ -116,7 +108,7 @@ def grid(cells: int) -> NDArray[np.float64]:
 
 def time_step(params: NormalizedParameters | None, cells: int) -> float:
     """The step of the ``"filippov"`` scheme: ``dt = dx / c = 1 / (c cells)``."""
-    return 1.0 / (_params(params).c * _check_cells(cells))
+    return 1.0 / (as_normalized(params).c * _check_cells(cells))
 
 
 # --------------------------------------------------------------------------- equilibrium
@@ -161,7 +153,7 @@ def equilibrium(
     ``T0 = T_nl(Omega0)`` (eq:torqueLin); the same point is an equilibrium of
     eq:problemNonLin for ``Omega0 != 0``.
     """
-    p = _params(params)
+    p = as_normalized(params)
     omega0 = check_finite("omega0", omega0)
     _, ki = check_gains(0.0, ki, need_equilibrium=True)
     T0 = float(_T_nl(omega0, p.friction))
@@ -493,7 +485,7 @@ def physical_energy(
     """
     from scipy.integrate import trapezoid
 
-    p = _params(params)
+    p = as_normalized(params)
     x = np.asarray(x, dtype=float)
     d = np.asarray(chi, dtype=float) - eq.chi(x)
     z = np.asarray(z, dtype=float)
@@ -1183,7 +1175,7 @@ def simulate_batch(
     is a name of :data:`IC_KINDS` (built per member), one :class:`InitialCondition` for
     all, or one per member.  Other arguments as in :func:`simulate`.
     """
-    p = _params(params)
+    p = as_normalized(params)
     cells = _check_cells(cells)
     t_end = _check_t_end(t_end)
     _check_options(scheme, record_every, profile_every)
@@ -1423,7 +1415,7 @@ class AxialResult:
 def axial_steady_speed(params: NormalizedParameters | None, torque: float, u2: float = 0.0):
     """Steady ``psi_t`` of eq:problem2 under constant ``T``: ``(u2 - beta2 T / beta1) /
     (h + gamma_a / c_a^2)`` (from ``psi_xx = gamma_a v / c_a^2`` and both boundary rows)."""
-    p = _params(params)
+    p = as_normalized(params)
     return (u2 - p.beta2 * torque / p.beta1) / (p.h + p.gamma_a / p.c_a**2)
 
 

@@ -35,7 +35,13 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .parameters import NormalizedParameters, check_finite, check_gains, mu_max, normalize
+from .parameters import (
+    NormalizedParameters,
+    as_normalized,
+    check_finite,
+    check_gains,
+    mu_max,
+)
 
 __all__ = [
     "characteristic_function",
@@ -50,14 +56,6 @@ __all__ = [
     "delayed_chain_limit",
     "damped_kp_delay_bound",
 ]
-
-
-def _params(params: NormalizedParameters | None) -> NormalizedParameters:
-    if params is None:
-        return normalize()
-    if not isinstance(params, NormalizedParameters):
-        raise TypeError("params must be NormalizedParameters (see drilltutor.normalize)")
-    return params
 
 
 def _cosh_sinhc(lam2: NDArray[np.complex128]) -> tuple[NDArray, NDArray]:
@@ -85,7 +83,7 @@ def characteristic_function(
     ``kp phi_t(0) + ki z2``, ``"proportional"`` only the ``kp`` channel (the neutral part);
     ``gamma_t`` overrides the damping.
     """
-    p = _params(params)
+    p = as_normalized(params)
     kp, ki = check_gains(kp, ki, need_equilibrium=True)
     h = check_finite("delay", delay)
     if h < 0:
@@ -106,7 +104,7 @@ def characteristic_function(
 
 def chain_abscissa(params: NormalizedParameters | None, kp: float) -> float:
     """Asymptote ``-mu_max - gamma_t / 2`` of the high-frequency root chain (no delay)."""
-    p = _params(params)
+    p = as_normalized(params)
     return -mu_max(p, kp) - 0.5 * p.gamma_t
 
 
@@ -218,7 +216,7 @@ def rightmost_roots(
     denser seed grid is tried.  ``decay_rate = -max(max Re, chain)``: outside the box the
     remaining roots approach the chain asymptote ``-mu_max - gamma_t / 2``.
     """
-    p = _params(params)
+    p = as_normalized(params)
     kp, ki = check_gains(kp, ki, need_equilibrium=True)
     for name, v in (("re_min", re_min), ("re_max", re_max), ("im_max", im_max)):
         check_finite(name, v)
@@ -260,7 +258,7 @@ def chebyshev_eigenvalues(
     """
     import scipy.linalg
 
-    p = _params(params)
+    p = as_normalized(params)
     kp, ki = check_gains(kp, ki, need_equilibrium=True)
     if isinstance(n, bool) or not isinstance(n, int) or n < 4:
         raise ValueError(f"n must be an integer >= 4, got {n!r}")
@@ -316,7 +314,7 @@ def delayed_abscissa(
     ``pi / (2 h) <= Im s <= 3 pi / (2 h)`` where the neutral chain is pushed furthest right
     (``e^{-s h} ~ -1``).  Returns ``(max Re, root)``.
     """
-    p = _params(params)
+    p = as_normalized(params)
     h = check_finite("delay", delay)
     if h <= 0:
         raise ValueError(f"delay must be > 0, got {delay}")
@@ -341,7 +339,7 @@ def delayed_chain_limit(
     positive iff a small delay destabilises the loop.  For ``gamma_t = 0`` it is positive
     exactly when Hale's condition of sec:kp fails (``kp > g`` when ``c g < 1``).
     """
-    p = _params(params)
+    p = as_normalized(params)
     kp = check_finite("kp", kp)
     gam = p.gamma_t if gamma_t is None else check_finite("gamma_t", gamma_t)
     c, g = p.c, p.g
@@ -360,7 +358,7 @@ def damped_kp_delay_bound(
     """
     from scipy.optimize import brentq
 
-    p = _params(params)
+    p = as_normalized(params)
 
     def f(kp: float) -> float:
         return delayed_chain_limit(p, kp, gamma_t=gamma_t)

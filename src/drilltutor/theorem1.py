@@ -238,16 +238,22 @@ def _check_form(form: str) -> str:
     return form
 
 
-def printed_D_N(m: Theorem1Matrices) -> NDArray[np.float64]:
+def printed_D_N(m: Theorem1Matrices, reading: str = "defTheo") -> NDArray[np.float64]:
     """``D_N`` exactly as printed in eq:defTheo (kept only to show that it is wrong).
 
-    Printed: ``D_N = [J_N; c M_N]``, ``L_N = [ell_{j,k} Lambda] - (gamma_t / 2) diag(1 1; 1 1)``
-    (transposed ``ell``, minus sign).  :func:`lyapunov_identity` shows it fails the exact
-    time derivative of ``V_N``.
+    Printed: ``D_N = [J_N; c M_N]`` and ``L_N = [ell_{j,k} Lambda] - (gamma_t / 2) diag(1 1; 1 1)``.
+    ``reading="defTheo"`` takes the block order of eq:defTheo (block row ``j``, which is the
+    derived order); ``reading="appendix"`` uses the Appendix's derivative rule
+    ``d/dx L_k = sum_j ell_{j,k} L_j``, i.e. the transposed ``ell``.  Either way the extra
+    ``c`` and the sign of ``gamma_t / 2`` remain, and :func:`lyapunov_identity` shows the
+    result fails the exact time derivative of ``V_N``.
     """
+    if reading not in ("defTheo", "appendix"):
+        raise ValueError(f"reading must be 'defTheo' or 'appendix', got {reading!r}")
     N, c = m.N, m.c
     lam = np.diag([c, -c])
-    L_pr = np.kron(ell_matrix(N).T, lam) - np.kron(np.eye(N + 1), 0.5 * m.gamma_t * np.ones((2, 2)))
+    ell = ell_matrix(N) if reading == "defTheo" else ell_matrix(N).T
+    L_pr = np.kron(ell, lam) - np.kron(np.eye(N + 1), 0.5 * m.gamma_t * np.ones((2, 2)))
     nX = 2 * (N + 1)
     sel = np.zeros((nX, m.n_xi))
     sel[:, 2 : 2 + nX] = L_pr
