@@ -115,3 +115,17 @@ def test_bode_rejects_bad_grids():
         bode(lambda s: H_DPM(s), [1.0, 0.5])
     with pytest.raises(ValueError, match="coarse"):
         bode(lambda s: H_DPM(s), np.linspace(0.1, 100, 20))
+
+
+def test_bode_from_response_matches_bode_and_checks_input():
+    from drilltutor.frequency import H_DPM, bode, bode_from_response
+
+    w = np.logspace(-1, 1, 4001)
+    a = bode(lambda s: H_DPM(s), w, "DPM")
+    b = bode_from_response(H_DPM(1j * w), w, "DPM")
+    np.testing.assert_array_equal(a.magnitude_db, b.magnitude_db)
+    np.testing.assert_array_equal(a.phase_deg, b.phase_deg)
+    with pytest.raises(ValueError, match="one value per frequency"):
+        bode_from_response(H_DPM(1j * w[:-1]), w)
+    with pytest.raises(ValueError, match="too coarse"):
+        bode_from_response(H_DPM(1j * np.logspace(-1, 2, 20)), np.logspace(-1, 2, 20))

@@ -36,6 +36,7 @@ __all__ = [
     "dpm_speed_dc_gain",
     "BodeData",
     "bode",
+    "bode_from_response",
     "bode_models",
     "resonances",
     "phase_crossings",
@@ -91,11 +92,24 @@ def _unwrapped_phase(H: NDArray, omega: NDArray) -> NDArray:
 def bode(fn, omega: ArrayLike, name: str = "H") -> BodeData:
     """Bode data of ``fn(1j omega)``; the phase starts in ``(-180, 180]`` at ``omega[0]``."""
     w = np.asarray(omega, dtype=float)
+    _check_grid(w)
+    return bode_from_response(np.asarray(fn(1j * w), dtype=complex), w, name)
+
+
+def _check_grid(w: NDArray) -> None:
     if w.ndim != 1 or w.size < 2 or np.any(w <= 0) or np.any(np.diff(w) <= 0):
         raise ValueError("omega must be an increasing 1-D array of positive frequencies")
-    H = np.asarray(fn(1j * w), dtype=complex)
-    if not np.all(np.isfinite(H)):
-        raise ValueError(f"{name} is not finite on the frequency grid")
+
+
+def bode_from_response(response: ArrayLike, omega: ArrayLike, name: str = "H") -> BodeData:
+    """Bode data of a response ``H(j omega)`` already sampled on ``omega``."""
+    w = np.asarray(omega, dtype=float)
+    _check_grid(w)
+    H = np.asarray(response, dtype=complex)
+    if H.shape != w.shape:
+        raise ValueError(f"{name} must have one value per frequency")
+    if not np.all(np.isfinite(H)) or np.any(H == 0):
+        raise ValueError(f"{name} is not finite and nonzero on the frequency grid")
     return BodeData(
         name=name,
         omega=w,

@@ -94,10 +94,16 @@ def _fig_torque(items, res, out: Path) -> list[Path]:
 
 
 def _fig_bode(items, res, out: Path) -> list[Path]:
-    from ..plots.reproduce import bode_figure
+    from ..frequency import H_DPM, bode, bode_models
+    from ..parameters import normalize
+    from ..plots.models import bode_figure
 
     d = _need(items, "fig:bodeModels").data
-    fig = bode_figure(d["w"], d["H"], marker=d["sqrt_k_over_Ib"],
+    data = bode_models()  # the library's models on a grid fine enough to unwrap the phase
+    consistent = normalize(convention="consistent")
+    data["DPM (consistent)"] = bode(lambda s: H_DPM(s, consistent), data["DPM"].omega,
+                                    "H_DPM (consistent normalisation, E1)")
+    fig = bode_figure(data, fn=H_DPM, marker=d["sqrt_k_over_Ib"],
                       marker_label=r"$\sqrt{k / I_b}$")
     return [_save(fig, out / "fig_bodeModels.png")]
 

@@ -119,11 +119,17 @@ def energy_figure(runs: Mapping[str, SimulationResult], *, title: str | None = N
 
 
 def bode_figure(
-    data: Mapping[str, BodeData], *, crossings_of: str | None = "DPM", fn=None
+    data: Mapping[str, BodeData],
+    *,
+    crossings_of: str | None = "DPM",
+    fn=None,
+    marker: float | None = None,
+    marker_label: str = "",
 ) -> Figure:
     """fig:bodeModels: magnitude and unwrapped phase; ``-180`` crossings of one model marked.
 
-    ``fn`` is the transfer function of ``data[crossings_of]`` (to locate the crossings)."""
+    ``fn`` is the transfer function of ``data[crossings_of]`` (to locate the crossings);
+    ``marker`` draws a vertical line (e.g. ``sqrt(k / I_b)``)."""
     fig = Figure(figsize=(7.5, 6.0))
     ax1 = fig.add_subplot(2, 1, 1)
     ax2 = fig.add_subplot(2, 1, 2, sharex=ax1)
@@ -142,6 +148,10 @@ def bode_figure(
         cr = phase_crossings(fn, d.omega)
         ph = np.interp(cr, d.omega, d.phase_deg)
         ax2.plot(cr, ph, "k.", ms=5, label=f"{d.name} crosses -180 (mod 360)")
+    if marker is not None:
+        for a in (ax1, ax2):
+            a.axvline(marker, color="0.4", ls="--", lw=0.8)
+        ax1.plot([], [], color="0.4", ls="--", lw=0.8, label=marker_label or f"{marker:.3g}")
     ax1.set_ylabel("magnitude [dB]")
     ax2.set_ylabel("phase [deg]")
     ax2.set_xlabel(r"$\omega$ [rad/s]")

@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
-__all__ = ["table_figure", "simulation_figure", "bode_figure", "comparison_figure"]
+__all__ = ["table_figure", "simulation_figure", "comparison_figure"]
 
 
 def _cell(v: Any) -> str:
@@ -72,35 +72,6 @@ def simulation_figure(runs: Mapping[str, Any], *, title: str = "") -> Figure:
         a.grid(alpha=0.3)
     if title:
         ax.set_title(title, fontsize=10)
-    fig.tight_layout()
-    return fig
-
-
-def bode_figure(w: Sequence[float], responses: Mapping[str, Sequence[complex]], *,
-                marker: float | None = None, marker_label: str = "") -> Figure:
-    """fig:bodeModels: magnitude [dB] and phase [deg] of frequency responses on one grid."""
-    w = np.asarray(w, dtype=float)
-    if w.ndim != 1 or w.size < 2 or not np.all(np.isfinite(w)) or np.any(w <= 0):
-        raise ValueError("w must be a 1-D grid of positive finite frequencies")
-    fig = Figure(figsize=(7.5, 5.2))
-    ax, ax2 = fig.subplots(2, 1, sharex=True)
-    for k, (label, H) in enumerate(responses.items()):
-        H = np.asarray(H, dtype=complex)
-        if H.shape != w.shape or not np.all(np.isfinite(H)) or np.any(H == 0):
-            raise ValueError(f"response {label!r} must be finite, nonzero, one value per w")
-        ax.semilogx(w, 20 * np.log10(np.abs(H)), color=f"C{k}", label=label)
-        ax2.semilogx(w, np.degrees(np.unwrap(np.angle(H))), color=f"C{k}")
-    if marker is not None:
-        for a in (ax, ax2):
-            a.axvline(marker, color="0.4", ls="--", lw=0.8)
-        ax.plot([], [], color="0.4", ls="--", lw=0.8, label=marker_label or f"{marker:.3g}")
-    ax2.axhline(-180, color="0.6", ls=":", lw=0.8)
-    ax.set_ylabel("magnitude [dB]")
-    ax2.set_ylabel("phase [deg]")
-    ax2.set_xlabel(r"$\omega$ [rad/s]")
-    ax.legend(fontsize=7)
-    for a in (ax, ax2):
-        a.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     return fig
 
