@@ -47,7 +47,7 @@ case "${1:-}" in
     # unit tests, then every chapter notebook re-executed (nbval), then the built book in Chromium
     "$VENV/bin/pytest" -q -n 2 tests -m "not browser"
     "$VENV/bin/pytest" -q -n 2 --dist loadfile --nbval-lax \
-      --sanitize-with tests/nbval_sanitize.cfg book
+      --nbval-sanitize-with tests/nbval_sanitize.cfg book
     "$VENV/bin/pytest" -q tests -m browser
     ;;
   *)
