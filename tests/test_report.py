@@ -27,7 +27,9 @@ def test_agrees_to_printed():
     assert not R.agrees_to_printed(4.24e-3, 4.226e-3)
     assert not R.agrees_to_printed(28.0, 1009.0)
     assert not R.agrees_to_printed(28.0, math.inf)
-    assert R.agrees_to_printed(0.2, 0.1605)  # one printed digit
+    # one printed digit: rounding alone would accept 0.16 as "0.2"; 20 % apart is a difference
+    assert not R.agrees_to_printed(0.2, 0.1605)
+    assert R.agrees_to_printed(0.2, 0.2048)
 
 
 def test_paper_keys_cover_printed_and_claims():

@@ -255,13 +255,22 @@ def printed_digits(value: float) -> int:
     return max(1, len(digits))
 
 
+AGREE_REL_TOL = 0.05
+
+
 def agrees_to_printed(printed: float, ours: float) -> bool:
-    """``True`` iff ``ours`` rounded to the printed number of significant digits equals it."""
+    """``True`` iff ``ours`` rounded to the printed significant digits equals the print *and*
+    lies within ``AGREE_REL_TOL`` (5 %) of it.
+
+    The second test matters for numbers printed with one digit: rounding alone would count
+    0.16 as "0.2", although the two differ by 20 %.
+    """
     if ours is None or not math.isfinite(float(ours)):
         return False
     d = printed_digits(printed)
-    return math.isclose(float(f"{float(ours):.{d}g}"), float(printed), rel_tol=1e-9,
-                        abs_tol=0.0)
+    same_digits = math.isclose(float(f"{float(ours):.{d}g}"), float(printed), rel_tol=1e-9,
+                               abs_tol=0.0)
+    return same_digits and abs(float(ours) - float(printed)) <= AGREE_REL_TOL * abs(printed)
 
 
 def _fmt(x: float) -> str:
