@@ -3,6 +3,7 @@
 * sphinx-thebe registers its inline configuration script twice under Jupyter Book 1, so every
   page redeclared ``const THEBE_JS_URL`` and logged a console error: keep each script once.
 * The widgets HTML manager calls the MathJax 2 API; a tiny shim forwards it to MathJax 3.
+* Table cells may wrap long inline code (drilltutor.css).
 """
 
 from __future__ import annotations
@@ -35,5 +36,6 @@ def _add_static(app):
 def setup(app):
     app.connect("builder-inited", _add_static)
     app.add_js_file("mathjax-hub-shim.js", defer="defer", priority=510)
+    app.add_css_file("drilltutor.css")
     app.connect("html-page-context", _dedupe_scripts, priority=1000)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
