@@ -38,7 +38,7 @@ from .parameters import (
     check_gains,
     normalize,
 )
-from .simulate import LimitCycleStats, limit_cycle_stats
+from .simulate import LimitCycleStats, limit_cycle_stats, stick_intervals_from_events
 
 __all__ = [
     "physical_gains",
@@ -340,16 +340,6 @@ def simulate_lumped(
     F = np.where(
         stuck, drive(Y), np.array([Tn(w, m) if m else 0.0 for w, m in zip(Y[2], M, strict=True)])
     )
-    iv = []
-    start = None
-    for te_, kind in events:
-        if kind == "stick" and start is None:
-            start = te_
-        elif kind == "slip" and start is not None:
-            iv.append((start, te_))
-            start = None
-    if start is not None:
-        iv.append((start, float(tt[-1])))
     return LumpedResult(
         t=tt,
         theta=Y[0],
@@ -358,7 +348,7 @@ def simulate_lumped(
         z2=Y[3],
         friction=F,
         stuck=stuck,
-        stick_intervals=np.asarray(iv, dtype=float).reshape(-1, 2),
+        stick_intervals=stick_intervals_from_events(events, float(tt[-1])),
         omega0=omega0,
         Kp=Kp,
         Ki=Ki,

@@ -70,6 +70,7 @@ __all__ = [
     "simulate",
     "simulate_batch",
     "limit_cycle_stats",
+    "stick_intervals_from_events",
     "energy_norm",
     "physical_energy",
     "SweepResult",
@@ -1067,7 +1068,7 @@ def _run(
                 energy=rec[3, :, i].copy() if has_eq[i] else None,
                 friction=rec[4, :, i].copy(),
                 stuck=rec[5, :, i].astype(bool),
-                stick_intervals=_intervals(events[i], t),
+                stick_intervals=stick_intervals_from_events(events[i], t),
                 x=x,
                 profile_times=prof_times,
                 chi_profiles=prof_arr[i],
@@ -1085,7 +1086,11 @@ def _run(
     return results
 
 
-def _intervals(events: list[tuple[float, str]], t_end: float) -> NDArray[np.float64]:
+def stick_intervals_from_events(
+    events: list[tuple[float, str]], t_end: float
+) -> NDArray[np.float64]:
+    """``(n, 2)`` array of ``[stick, slip]`` instants from a time-ordered event list
+    (an interval still open at the end closes at ``t_end``)."""
     out = []
     start = None
     for te, kind in events:
