@@ -196,7 +196,10 @@ AUDIT_JS = r"""
   const pageWide = document.documentElement.scrollWidth > window.innerWidth + 2;
   const images = Array.from(col.querySelectorAll("img")).map(i => ({
     src: i.getAttribute("src") || "", alt: (i.getAttribute("alt") || "").trim(),
-    ok: i.complete && i.naturalWidth > 0, shown: i.getBoundingClientRect().width > 0}));
+    ok: i.complete && i.naturalWidth > 0, shown: i.getBoundingClientRect().width > 0,
+    width: i.getBoundingClientRect().width, natural: i.naturalWidth,
+    inFigure: i.closest("figure") !== null}));
+  const bodyPx = parseFloat(getComputedStyle(col.querySelector("p") || col).fontSize);
   const count = s => col.querySelectorAll(s).length;
   const boxes = Array.from(col.querySelectorAll("div.proof.admonition"))
     .filter(d => d.className.trim() !== "proof admonition").length;
@@ -212,7 +215,7 @@ AUDIT_JS = r"""
       return {tag: e.tagName.toLowerCase() + "." + (e.className || ""), kf, off};
     });
   return {
-    text, pipes, wide, scrolled, pageWide, images, controls,
+    text, pipes, wide, scrolled, pageWide, images, controls, bodyPx,
     liveNote: count(".dt-live-note"),
     equations: count("span.eqno"),
     figures: count("figure figcaption, div.figure p.caption, .dt-kf-caption"),
@@ -316,6 +319,39 @@ def test_book_has_chapters():
         assert any((ROOT / f"{doc}{ext}").exists() for ext in (".md", ".ipynb")), doc
 
 
+def _png_text(path: Path) -> dict[str, str]:
+    from PIL import Image
+
+    with Image.open(path) as im:
+        return dict(getattr(im, "text", {}) or {})
+
+
+def _figure_text_problems(doc: str, images: list[dict], body_px: float) -> list[str]:
+    """Text in every shown figure at least the size of the body text, as the reader sees it.
+
+    Each figure PNG records its smallest text in image pixels (``drilltutor-font-px``,
+    :mod:`drilltutor.plots._phone`); scaled by the shown/natural width, that is the size on
+    screen.  A figure image without the record was not drawn by the library: a problem too.
+    """
+    problems = []
+    for img in images:
+        if not (img["shown"] and img["inFigure"] and img["natural"]):
+            continue
+        path = (HTML / doc).parent / img["src"]
+        meta = _png_text(path)
+        font = meta.get("drilltutor-font-px")
+        if font is None:
+            problems.append(f"figure image without a font record: {img['src']}")
+            continue
+        seen = float(font) * img["width"] / img["natural"]
+        if seen < body_px - 0.25:
+            problems.append(f"figure text reads at {seen:.1f} px, body text {body_px:.1f} px "
+                            f"({img['natural']} px image shown at {img['width']:.0f} px; "
+                            f"smallest text {meta.get('drilltutor-smallest-text')!r}): "
+                            f"{img['src'][-16:]}")
+    return problems
+
+
 @pytest.mark.parametrize("size", list(VIEWPORTS))
 @pytest.mark.parametrize("doc", _chapters())
 def test_page_reads_well(site, browser, doc, size):
@@ -344,6 +380,7 @@ def test_page_reads_well(site, browser, doc, size):
             problems.append(f"image not loaded: {img['src']}")
         if BAD_ALT.search(img["alt"]) or len(img["alt"]) < 8:
             problems.append(f"image without meaningful alt text: {img['src']} alt={img['alt']!r}")
+    problems += _figure_text_problems(doc, audit["images"], audit["bodyPx"])
 
     src = _source_counts(doc)
     for key in ("equations", "theorems", "exercises", "figures"):

@@ -13,9 +13,9 @@ from drilltutor.plots.kernelfree import Control, build, compact
 from drilltutor.widgets import LIVE_NOTE, figure_png, interactive_figure
 
 
-def _fig(a=1.0):
+def _fig(a=1.0, b=0.0):
     fig = Figure()
-    fig.add_subplot().plot([0, 1], [0, a])
+    fig.add_subplot().plot([0, 1, 2], [b, a, 1.0])
     return fig
 
 
@@ -40,8 +40,12 @@ def _spec(kf):
 
 def test_png_and_nan_guard():
     assert figure_png(_fig()).startswith(b"\x89PNG")
-    with pytest.raises(ValueError, match="non-finite"):
-        figure_png(_fig(np.nan))
+    # the face's policy: a missing value is a gap, as in every plot of the library
+    assert figure_png(_fig(np.nan)).startswith(b"\x89PNG")
+    fig = Figure()
+    fig.add_subplot().plot([0, 1], [np.nan, np.inf])
+    with pytest.raises(ValueError, match="no finite value"):
+        figure_png(fig)
     with pytest.raises(TypeError, match="Figure"):
         figure_png("not a figure")
 

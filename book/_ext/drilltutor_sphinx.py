@@ -7,12 +7,18 @@
   figure (:mod:`drilltutor.plots.kernelfree`).
 * ``widgets-assets-path.js`` makes the widgets manager load its fonts from the book, not a CDN.
 * ``drilltutor-live.js`` disables the live-only ipywidgets controls in the static book.
+* Every figure gets its phone rendering: a PNG output whose metadata carries
+  ``drilltutor-phone`` (:mod:`drilltutor.plots._phone`) gains a second image node next to
+  the desktop one, and ``drilltutor.css`` shows one of the two by the width of the screen.
 * The ``drilltutor-table`` directive renders a parameter table from the library at build time
   (the notation page): ``notation``, ``lumped``, ``friction``, ``physical`` or ``normalized``.
 """
 
 from __future__ import annotations
 
+import binascii
+import hashlib
+import json
 from pathlib import Path
 
 from docutils import nodes
@@ -21,6 +27,51 @@ from sphinx.util.docutils import SphinxDirective
 STATIC = Path(__file__).parent / "static"
 KERNEL_FREE_CLASS = "dt-kernelfree"  # drilltutor.plots.kernelfree.CSS_CLASS
 PLOTLY_JS = "plotly/plotly-basic.min.js"  # under book/_vendor (html_static_path)
+PHONE_KEY = "drilltutor-phone"  # drilltutor.plots._phone.PHONE_KEY
+GLUE_PREFIX = "application/papermill.record/"  # myst_nb.ext.glue
+
+
+def _phone_twins(notebook: Path) -> dict[str, bytes]:
+    """``{sha256 of a desktop PNG: phone PNG bytes}`` for the outputs of a notebook.
+
+    myst-nb names an output image by the sha256 of its bytes, so the hash finds its node.
+    """
+    twins: dict[str, bytes] = {}
+    cells = json.loads(notebook.read_text(encoding="utf-8")).get("cells", [])
+    for cell in cells:
+        for out in cell.get("outputs", []):
+            for mime, meta in (out.get("metadata") or {}).items():
+                phone = meta.get(PHONE_KEY) if isinstance(meta, dict) else None
+                data = out.get("data") or {}
+                # a glued output keeps its metadata under the bare mime type
+                desktop = data.get(mime, data.get(GLUE_PREFIX + mime))
+                if phone and isinstance(desktop, str):
+                    key = hashlib.sha256(binascii.a2b_base64(desktop)).hexdigest()
+                    twins[key] = binascii.a2b_base64(phone)
+    return twins
+
+
+def _add_phone_images(app, doctree):
+    source = Path(app.env.doc2path(app.env.docname))
+    if source.suffix != ".ipynb":
+        return
+    twins = _phone_twins(source)
+    for img in list(doctree.findall(nodes.image)):
+        uri = img.get("uri", "")
+        name = uri.rsplit("/", 1)[-1]
+        phone = twins.get(name.removesuffix(".png")) if name.endswith(".png") else None
+        if phone is None:
+            continue
+        # myst-nb's URIs are relative to the source folder when they start with "/"
+        folder = (Path(app.srcdir) / uri.lstrip("/")).parent if uri.startswith("/") \
+            else (source.parent / uri).parent
+        phone_name = hashlib.sha256(phone).hexdigest() + ".png"
+        (folder / phone_name).write_bytes(phone)
+        twin = img.deepcopy()
+        twin["uri"] = uri[: len(uri) - len(name)] + phone_name
+        img["classes"].append("dt-desktop")
+        twin["classes"].append("dt-phone")
+        img.parent.insert(img.parent.index(img) + 1, twin)
 
 
 def _dedupe_scripts(app, pagename, templatename, context, doctree):
@@ -105,6 +156,8 @@ def setup(app):
     app.add_js_file("drilltutor-live.js", defer="defer", priority=520)
     app.add_css_file("drilltutor.css")
     app.add_directive("drilltutor-table", ParameterTable)
+    # before Sphinx's image collector (priority 500), which then copies the phone images too
+    app.connect("doctree-read", _add_phone_images, priority=400)
     app.connect("html-page-context", _plotly_where_needed, priority=500)
     app.connect("html-page-context", _dedupe_scripts, priority=1000)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

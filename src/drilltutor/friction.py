@@ -175,7 +175,7 @@ class FrictionLaw:
         Parameters
         ----------
         theta
-            Bit speed(s), nonzero.
+            Bit speed(s), nonzero, as for :meth:`dT_nl`; the viscous part adds ``c_b``.
 
         Returns
         -------
@@ -344,35 +344,38 @@ def T0(omega0: float, friction: FrictionParameters | None = None) -> float:
 
 
 def T_min(friction: FrictionParameters | None = None) -> float:
-    """``inf |T_nl(theta)|`` over ``theta != 0`` (the paper's Lemma 3).
+    """The weakest slip torque, ``inf |T_nl(theta)|`` over ``theta != 0`` (the paper's Lemma 3).
 
     Parameters
     ----------
     friction
-        Friction constants (``None``: Table I); the smaller ``mu`` gives the bound.
+        Friction constants (``None``: Table I); the smaller of the Coulomb and static
+        coefficients sets this lower sector bound.
 
     Returns
     -------
     float
-        ``T_sb min(mu_cb, mu_sb)``.
+        ``T_sb min(mu_cb, mu_sb)``, the lower edge of the sector.
     """
     return _fp(friction).T_min
 
 
 def T_max(friction: FrictionParameters | None = None) -> float:
-    """``sup |T_nl(theta)|`` (the paper's Lemma 3).
+    """The strongest slip torque, ``sup |T_nl(theta)|`` (the paper's Lemma 3).
 
     Parameters
     ----------
     friction
-        Friction constants (``None``: Table I); the larger ``mu`` gives the bound.
+        Friction constants (``None``: Table I); the larger coefficient, reached just after
+        breakaway when ``mu_sb > mu_cb``, sets this upper sector bound.
 
     Returns
     -------
     float
-        ``T_sb max(mu_cb, mu_sb)``.
+        ``T_sb max(mu_cb, mu_sb)``, the upper edge of the sector.
     """
-    return _fp(friction).T_max
+    law = _fp(friction)
+    return law.T_max
 
 
 def static_bound(friction: FrictionParameters | None = None) -> float:
@@ -418,10 +421,16 @@ def stick_torque(
     return torque, stuck
 
 
-def _sector_args(z1_tilde: ArrayLike, omega0: float, tnl: ArrayLike | None, fp):
+def _sector_args(z1_tilde: ArrayLike, omega0: float, tnl: ArrayLike | None, friction):
+    """``(theta, torque, friction law)`` shared by the three residuals of Lemma 3."""
+    fp = _fp(friction)
     theta = _array(z1_tilde, "z1_tilde") + validate.finite("omega0", omega0)
     value = T_nl(theta, fp) if tnl is None else _array(tnl, "tnl")
-    return theta, value
+    return theta, value, fp
+
+
+def _bound(name: str, override: float | None, default: float) -> float:
+    return default if override is None else validate.finite(name, override)
 
 
 def sector_upper(
@@ -452,10 +461,8 @@ def sector_upper(
     numpy.ndarray
         ``T_nl^2 - T_max^2`` (the condition holds where ``<= 0``).
     """
-    fp = _fp(friction)
-    _, value = _sector_args(z1_tilde, omega0, tnl, fp)
-    bound = fp.T_max if t_max is None else validate.finite("t_max", t_max)
-    return value**2 - bound**2
+    _, value, fp = _sector_args(z1_tilde, omega0, tnl, friction)
+    return value**2 - _bound("t_max", t_max, fp.T_max) ** 2
 
 
 def sector_lower(
@@ -476,10 +483,8 @@ def sector_lower(
     numpy.ndarray
         ``T_min^2 - T_nl^2`` (the condition holds where ``<= 0``).
     """
-    fp = _fp(friction)
-    _, value = _sector_args(z1_tilde, omega0, tnl, fp)
-    bound = fp.T_min if t_min is None else validate.finite("t_min", t_min)
-    return bound**2 - value**2
+    _, value, fp = _sector_args(z1_tilde, omega0, tnl, friction)
+    return _bound("t_min", t_min, fp.T_min) ** 2 - value**2
 
 
 def sector_sign(
@@ -498,8 +503,7 @@ def sector_sign(
     numpy.ndarray
         ``-2 theta T_nl(theta)`` (the condition holds where ``<= 0``).
     """
-    fp = _fp(friction)
-    theta, value = _sector_args(z1_tilde, omega0, tnl, fp)
+    theta, value, _ = _sector_args(z1_tilde, omega0, tnl, friction)
     return -2.0 * theta * value
 
 

@@ -376,7 +376,11 @@ _AXES = {"kp": "proportional gain k<sub>p</sub> (normalised)",
 
 # ----------------------------------------------------------------------------- live widgets
 def figure_png(fig: Figure, dpi: int = 110) -> bytes:
-    """Render a Figure to PNG bytes (refusing figures whose data contain NaN).
+    """Render a Figure to PNG bytes under the face's one non-finite policy.
+
+    A missing value is a gap (:func:`drilltutor.validate.finite_or_nan`), as in every plot of
+    the library; only a line with no finite value at all is refused, since it would show an
+    empty axis as if it were a result.
 
     Parameters
     ----------
@@ -396,8 +400,9 @@ def figure_png(fig: Figure, dpi: int = 110) -> bytes:
         raise TypeError(f"plot function must return a matplotlib Figure, got {type(fig).__name__}")
     for ax in fig.axes:
         for line in ax.get_lines():
-            if not np.all(np.isfinite(np.asarray(line.get_ydata(), dtype=float))):
-                raise ValueError(f"line {line.get_label()!r} contains non-finite values")
+            y = np.asarray(line.get_ydata(), dtype=float)
+            if y.size and not np.any(np.isfinite(y)):
+                raise ValueError(f"line {line.get_label()!r} has no finite value to draw")
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
     return buf.getvalue()

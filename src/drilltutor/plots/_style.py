@@ -1,7 +1,8 @@
 """The one style of the book's figures.
 
-Figures are 7 in wide, drawn at 110 dpi with 12-14 pt text, so that at the 1280 px column the
-text in a figure is at least the size of the body text; ``layout="constrained"`` keeps titles,
+Figures are 7 in wide, drawn at 110 dpi with 12.5-14.5 pt text, so that in the 672 px column
+of a 1280 px screen the text in a figure reads at least at the body text's 16 px (the phone
+rendering of :mod:`._phone` does the same at 390 px); ``layout="constrained"`` keeps titles,
 labels and outside legends on the canvas.  :func:`styled` wraps every public plot function:
 the figure is built inside the style and its text sizes are enforced afterwards (tick labels
 are created lazily, at draw time, outside any ``rc_context``).
@@ -17,9 +18,9 @@ from matplotlib.figure import Figure
 
 WIDTH = 7.0  # [in]
 DPI = 110
-SIZES = {"tick": 12, "label": 13, "title": 14, "legend": 12}
+SIZES = {"tick": 12.5, "label": 13.5, "title": 14.5, "legend": 12.5}
 STYLE = {
-    "font.size": 12,
+    "font.size": 12.5,
     "axes.titlesize": SIZES["title"],
     "axes.labelsize": SIZES["label"],
     "xtick.labelsize": SIZES["tick"],

@@ -64,6 +64,11 @@ def _edges(values: np.ndarray, log: bool) -> np.ndarray:
     return np.exp(mid) if log else mid
 
 
+def _plain_tick(value: float, _pos: int) -> str:
+    # a module-level function, not a lambda: the figure must pickle (its phone rendering)
+    return f"{value:g}"
+
+
 def _gain_mesh(ax, kps: np.ndarray, kis: np.ndarray, values: np.ndarray, **kw):
     """``values[i, j]`` at ``kps[i], kis[j]`` as a map on labelled gain axes (``ki`` on a log
     axis when positive over a decade)."""
@@ -73,7 +78,7 @@ def _gain_mesh(ax, kps: np.ndarray, kis: np.ndarray, values: np.ndarray, **kw):
     mesh = ax.pcolormesh(_edges(kps, False), _edges(kis, log), np.ma.asarray(values).T, **kw)
     if log:
         ax.set_yscale("log")
-        ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+        ax.yaxis.set_major_formatter(FuncFormatter(_plain_tick))
         ax.yaxis.set_minor_formatter(NullFormatter())
     ax.xaxis.set_major_locator(MaxNLocator(5))
     ax.ticklabel_format(axis="x", style="sci", scilimits=(-2, 3), useMathText=True)
