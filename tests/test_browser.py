@@ -256,7 +256,11 @@ def _open(browser, site, doc, size):
             "() => window.MathJax && MathJax.startup && MathJax.startup.promise", timeout=30000
         )
         page.evaluate("() => MathJax.startup.promise")
-    page.wait_for_load_state("networkidle", timeout=90000)
+    # ready when every image has loaded (or failed) and the fonts are in: a fixed condition,
+    # where "network idle" never came on a busy machine
+    page.wait_for_function(
+        "() => Array.from(document.images).every(i => i.complete) && "
+        "document.fonts.status === 'loaded'", timeout=120000)
     if page.locator(".dt-kernelfree").count():
         page.wait_for_function(
             "() => Array.from(document.querySelectorAll('.dt-kernelfree'))"
