@@ -3,7 +3,8 @@
 :func:`best_bound` returns the tightest bound on ``||X - X_inf||_H`` over the attractor that
 the library can certify (re-verified with numpy eigenvalues); :func:`compare_methods` runs
 every method of :data:`METHODS` and compares it with the simulated attractor.  The new LMI
-and its derivation are in :mod:`drilltutor.sharp._modes`.
+and its derivation are in :mod:`drilltutor.sharp._modes`; the slope-restricted (Zames-Falb
+filter) extension is in :mod:`drilltutor.sharp._slope`.
 """
 
 from ._methods import BEST_METHODS as BEST_METHODS
@@ -16,6 +17,7 @@ from ._methods import bound_lure as bound_lure
 from ._methods import bound_modes as bound_modes
 from ._methods import bound_piecewise as bound_piecewise
 from ._methods import bound_shifted as bound_shifted
+from ._methods import bound_slope as bound_slope
 from ._methods import bound_stick as bound_stick
 from ._methods import run_method as run_method
 from ._modes import ModeCertificate as ModeCertificate
@@ -29,14 +31,24 @@ from ._simcheck import LyapunovTrace as LyapunovTrace
 from ._simcheck import lyapunov_along as lyapunov_along
 from ._simcheck import mode_facts_along as mode_facts_along
 from ._simcheck import simulated_attractor as simulated_attractor
+from ._simcheck import slope_facts_along as slope_facts_along
+from ._simcheck import slope_lyapunov_along as slope_lyapunov_along
+from ._slope import SlopeCertificate as SlopeCertificate
+from ._slope import SlopeOptions as SlopeOptions
+from ._slope import radius_slope as radius_slope
+from ._slope import solve_slope as solve_slope
+from ._slope import verify_slope as verify_slope
 from ._table import MethodRow as MethodRow
 from ._table import MethodsTable as MethodsTable
 from ._table import compare_methods as compare_methods
 
 __all__ = [
     "BEST_METHODS", "METHODS", "TAU0_FRACTIONS", "BestBound", "MethodResult", "best_bound",
-    "bound_lure", "bound_modes", "bound_piecewise", "bound_shifted", "bound_stick",
+    "bound_lure", "bound_modes", "bound_piecewise", "bound_shifted", "bound_slope",
+    "bound_stick",
     "run_method", "ModeCertificate", "ModeOptions", "radius_from_certificate", "solve_modes",
     "verify_modes", "IC_NAMES", "Attractor", "LyapunovTrace", "lyapunov_along",
     "simulated_attractor", "mode_facts_along", "MethodRow", "MethodsTable", "compare_methods",
+    "SlopeCertificate", "SlopeOptions", "radius_slope", "solve_slope", "verify_slope",
+    "slope_facts_along", "slope_lyapunov_along",
 ]

@@ -24,6 +24,11 @@ Methods (:data:`METHODS`)
     off the equilibrium, towards the stick-slip cycle).
 ``"lure"``
     ``"shifted"`` plus the Lur'e-Postnikov term ``2 lambda int_0^{z1~} (T_nl - T0)``.
+``"slope"``
+    ``"shifted"`` plus the slope restriction of the friction law (``T - s theta``
+    monotone, the stick jump included) through a first-order Zames-Falb filter: virtual
+    states ``psi`` (low-pass of ``z1~``) in the quadratic part of ``V`` and ``eta``
+    (low-pass of the convex potential) with weight ``kappa`` (:mod:`drilltutor.sharp._slope`).
 """
 
 from __future__ import annotations
@@ -38,12 +43,14 @@ from .. import validate
 from ..operating import OperatingPoint, as_point
 from ..parameters import NormalizedParameters
 from ._modes import ModeOptions, radius_from_certificate, solve_modes, verify_modes
+from ._slope import SlopeOptions, radius_slope, solve_slope, verify_slope
 
 __all__ = ["METHODS", "MethodResult", "BestBound", "bound_stick", "bound_piecewise",
-           "bound_modes", "bound_shifted", "bound_lure", "run_method", "best_bound",
+           "bound_modes", "bound_shifted", "bound_lure", "bound_slope", "run_method",
+           "best_bound",
            "TAU0_FRACTIONS", "BEST_METHODS"]
 
-METHODS: tuple[str, ...] = ("stick", "piecewise", "modes", "shifted", "lure")
+METHODS: tuple[str, ...] = ("stick", "piecewise", "modes", "shifted", "lure", "slope")
 
 #: Fractions of ``2 mu_max`` (the paper's Eq. (23)) tried for ``tau0`` by the mode methods.
 TAU0_FRACTIONS: tuple[float, ...] = (0.97, 0.99)
@@ -55,7 +62,12 @@ _MODE_OPTIONS = {
     "modes": ModeOptions(shift=False, lure=False),
     "shifted": ModeOptions(shift=True, lure=False),
     "lure": ModeOptions(shift=True, lure=True),
+    "slope": SlopeOptions(),
 }
+
+#: Solve, verify and radius functions of each options type (mode and slope certificates).
+_SOLVERS = {ModeOptions: (solve_modes, verify_modes, radius_from_certificate),
+            SlopeOptions: (solve_slope, verify_slope, radius_slope)}
 
 
 @dataclass(frozen=True)
@@ -232,13 +244,14 @@ def _mode_job(job: tuple) -> dict[str, Any]:
 
     params, point, N, tau0, opts = job
     pm = build_practical(params, point.kp, point.ki, N, point.omega0)
-    status, cert = solve_modes(pm, tau0, opts)
+    solve, verify, radius = _SOLVERS[type(opts)]
+    status, cert = solve(pm, tau0, opts)
     if cert is None:
         verdict = "infeasible" if status == "infeasible" else "inconclusive"
         return {"status": status, "verdict": verdict, "bound": math.inf, "margins": {},
                 "cert": None, "tau0": tau0}
-    margins = verify_modes(pm, cert, opts)
-    rho = radius_from_certificate(pm, cert)["rho"]
+    margins = verify(pm, cert, opts)
+    rho = radius(pm, cert)["rho"]
     ok = status == "optimal" and all(v > 0 for v in margins.values()) and math.isfinite(rho)
     return {"status": status, "verdict": "feasible" if ok else "inconclusive",
             "bound": rho if ok else math.inf, "margins": margins, "cert": cert, "tau0": tau0}
@@ -335,6 +348,25 @@ def bound_lure(N: int = 5, point: OperatingPoint | None = None, *,
     return _checked_modes("lure", N, point, params, executor, fractions)
 
 
+def bound_slope(N: int = 5, point: OperatingPoint | None = None, *,
+                params: NormalizedParameters | None = None, executor: Executor | None = None,
+                fractions: tuple[float, ...] = TAU0_FRACTIONS) -> MethodResult:
+    """Method ``"slope"``: ``"shifted"`` plus a Zames-Falb filter on the friction's slope.
+
+    Parameters
+    ----------
+    N, point, params, executor, fractions
+        As :func:`bound_shifted`.
+
+    Returns
+    -------
+    MethodResult
+        The best verified ``tau0``; the certificate is a
+        :class:`drilltutor.sharp.SlopeCertificate`.
+    """
+    return _checked_modes("slope", N, point, params, executor, fractions)
+
+
 def _fractions(fractions) -> tuple[float, ...]:
     out = tuple(validate.in_range("fractions", f, 0.0, 1.0, lo_open=True, hi_open=True)
                 for f in fractions)
@@ -346,7 +378,7 @@ def _fractions(fractions) -> tuple[float, ...]:
 
 
 _RUNNERS = {"stick": bound_stick, "piecewise": bound_piecewise, "modes": bound_modes,
-            "shifted": bound_shifted, "lure": bound_lure}
+            "shifted": bound_shifted, "lure": bound_lure, "slope": bound_slope}
 
 
 def run_method(method: str, N: int = 5, point: OperatingPoint | None = None, *,

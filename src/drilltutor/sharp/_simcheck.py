@@ -6,6 +6,9 @@
 * :func:`lyapunov_along`: the mode certificate's ``V`` (with its Legendre projections, the
   shift and the Lur'e potential) on the simulator's saved states, and the key inequality
   ``dV/dt + tau0 (V - V_max) <= 0`` tested by finite differences.
+* :func:`slope_facts_along`, :func:`slope_lyapunov_along`: the same for the slope
+  (Zames-Falb filter) certificate of :mod:`drilltutor.sharp._slope`, with the virtual
+  filter states ``psi, eta`` integrated along the simulated ``z1~``.
 
 All calls to the simulator go through :func:`_simulate`.
 """
@@ -20,7 +23,7 @@ import numpy as np
 from ..operating import OperatingPoint
 
 __all__ = ["IC_NAMES", "simulated_attractor", "Attractor", "lyapunov_along",
-           "LyapunovTrace", "mode_facts_along"]
+           "LyapunovTrace", "mode_facts_along", "slope_facts_along", "slope_lyapunov_along"]
 
 IC_NAMES: tuple[str, ...] = ("rest", "perturbed", "energy", "large")
 
@@ -211,9 +214,14 @@ def mode_facts_along(pm, opts, point: OperatingPoint, *, ic: str = "rest",
     dict
         ``{mode name: max over its samples of -fact}`` (``-inf`` when the mode is not met).
     """
+    r = _simulate(point, ic, t_end=t_end, params=params)
+    return _mode_worst(pm, opts, r, point)
+
+
+def _mode_worst(pm, opts, r, point: OperatingPoint) -> dict[str, float]:
+    """Worst violation of each mode's facts on the samples of one run (``-inf``: not met)."""
     from ._modes import _facts, _rows, mode_regions
 
-    r = _simulate(point, ic, t_end=t_end, params=params)
     nb = pm.n_bar
     xb = np.zeros((r.t.size, nb))
     xb[:, 0] = r.z1 - point.omega0
@@ -232,3 +240,126 @@ def mode_facts_along(pm, opts, point: OperatingPoint, *, ic: str = "rest",
                 worst = max(worst, float(np.max(-val)))
         out[reg.name] = worst
     return out
+
+
+def _lowpass(t: np.ndarray, u: np.ndarray, a: float) -> np.ndarray:
+    """``y' = a (u - y)``, ``y(0) = u(0)``, exact for ``u`` linear between the samples."""
+    y = np.empty_like(u)
+    y[0] = u[0]
+    dt = np.diff(t)
+    e = np.exp(-a * dt)
+    # (1 - e) / (a dt) -> 1 as a dt -> 0 (steps of zero length are repeated samples)
+    g = np.where(a * dt > 1e-12, -np.expm1(-a * dt) / np.maximum(a * dt, 1e-300), 1.0)
+    for n in range(dt.size):
+        y[n + 1] = u[n + 1] + e[n] * (y[n] - u[n]) - (u[n + 1] - u[n]) * g[n]
+    return y
+
+
+def _filters(pm, t, z, poles):
+    """``psi_i`` (low-pass of ``z``) and ``eta_i`` (low-pass of ``G(z)``) per pole, N m rad/s."""
+    from ._slope import convex_potential
+
+    Gz = convex_potential(pm, z)
+    psi = np.array([_lowpass(t, z, a) for a in poles])
+    eta = np.array([_lowpass(t, Gz, a) for a in poles])
+    return psi, eta, Gz
+
+
+def slope_facts_along(pm, opts, point: OperatingPoint, *, ic: str = "rest",
+                      t_end: float = 150.0, params=None) -> dict[str, float]:
+    """Worst violation of the slope certificate's facts on a simulated trajectory.
+
+    Checked (N m rad/s; positive beyond discretisation error = the assumption fails): the
+    friction modes' facts (:func:`mode_facts_along`); per pole ``a``, the filter inequality
+    ``w (z - psi) - G(z) + eta >= 0`` and Jensen's ``eta >= G(psi)``; per mode, the upper
+    bound ``G(z) <= Phi_row + |s| z^2 / 2`` used in the LMI.  ``w = T - T0 - s z`` with ``T``
+    the simulator's applied friction; ``psi, eta`` are integrated exactly for ``z`` linear
+    between samples, from ``psi(0) = z(0)``, ``eta(0) = G(z(0))``.
+
+    Parameters
+    ----------
+    pm
+        Theorem 2 data.
+    opts
+        :class:`drilltutor.sharp.SlopeOptions` (its poles and friction modes).
+    point
+        Operating point of the simulation.
+    ic, t_end, params
+        Initial condition (:data:`IC_NAMES`), horizon and parameters.
+
+    Returns
+    -------
+    dict
+        ``{fact name: worst violation}`` (mode facts in scaled torque units as
+        :func:`mode_facts_along`; filter facts relative to ``T_sb Omega0``).
+    """
+    from ._modes import mode_regions
+    from ._slope import convex_potential, slope_lower
+
+    r = _simulate(point, ic, t_end=t_end, params=params)
+    out = _mode_worst(pm, opts.modes(), r, point)
+    z = r.z1 - point.omega0
+    s = slope_lower(pm)
+    scale = pm.m.params.friction.T_sb * point.omega0
+    psi, eta, Gz = _filters(pm, r.t, z, opts.poles)
+    w = r.friction - pm.T0 - s * z
+    for i, a in enumerate(opts.poles):
+        out[f"filter[a={a:g}]"] = float(np.max(-(w * (z - psi[i]) - Gz + eta[i]))) / scale
+        out[f"jensen[a={a:g}]"] = float(np.max(convex_potential(pm, psi[i]) - eta[i])) / scale
+    stuck = np.asarray(r.stuck, dtype=bool)
+    masks = (~stuck & (r.z1 > 0), ~stuck & (r.z1 < 0), stuck)
+    xb = np.zeros((z.size, pm.n_bar))
+    xb[:, 0], xb[:, -1] = z, 1.0
+    for reg, mask in zip(mode_regions(pm, opts.modes()), masks, strict=True):
+        bound = (xb @ reg.phi_row.ravel()) * pm.torque_unit + 0.5 * abs(s) * z**2
+        worst = float(np.max((Gz - bound)[mask])) / scale if np.any(mask) else -math.inf
+        out[f"G bound[{reg.name}]"] = worst
+    return out
+
+
+def slope_lyapunov_along(pm, cert, point: OperatingPoint, *, ic: str = "large",
+                         t_end: float = 150.0, params=None,
+                         profile_every: int = 4) -> LyapunovTrace:
+    """Evaluate a :class:`drilltutor.sharp.SlopeCertificate` along a simulation.
+
+    ``V`` includes the filter states (``psi`` in ``Za``, ``kappa_i eta_i``), integrated on
+    the simulator's time grid; ``residual`` and ``max_V`` are as in :func:`lyapunov_along`.
+
+    Parameters
+    ----------
+    pm
+        Theorem 2 data the certificate was solved for.
+    cert
+        The slope certificate.
+    point
+        Its operating point.
+    ic, t_end, params, profile_every
+        As :func:`lyapunov_along`.
+
+    Returns
+    -------
+    LyapunovTrace
+    """
+    from scipy.integrate import trapezoid
+
+    from ._modes import potential
+
+    r = _simulate(point, ic, t_end=t_end, params=params, profile_every=profile_every)
+    x, tp, d, Z = _projections(r, pm.m.N)
+    psi, eta, _ = _filters(pm, r.t, r.z1 - point.omega0, cert.poles)
+    idx = np.clip(np.searchsorted(r.t, tp), 0, r.t.size - 1)
+    Za = np.concatenate([Z, psi[:, idx].T], axis=1)
+    w1 = cert.S1 + x * cert.R1
+    w2 = cert.S2 + (1.0 - x) * cert.R2
+    V = (np.einsum("ti,ij,tj->t", Za, cert.Pa, Za) + 2.0 * (Za @ cert.pa).ravel()
+         + trapezoid(w1 * d[..., 0] ** 2 + w2 * d[..., 1] ** 2, x, axis=1))
+    V = V + 2.0 * cert.lure * potential(pm, Z[:, 0]) / pm.torque_unit
+    V = V + (cert.kappas @ eta[:, idx]) / pm.torque_unit
+    H = np.sqrt(Z[:, 0] ** 2 + Z[:, 1] ** 2
+                + 0.5 * trapezoid(d[..., 0] ** 2 + d[..., 1] ** 2, x, axis=1))
+    dV = np.diff(V) / np.diff(tp)
+    rhs = -cert.tau0 * (0.5 * (V[1:] + V[:-1]) - cert.v_max)
+    res = float(np.max(dV - rhs) / (cert.tau0 * cert.v_max))
+    sel = tp >= tp[-1] * 2.0 / 3.0
+    return LyapunovTrace(t=tp, V=V, H=H, residual=res, max_V=float(V[sel].max() / cert.v_max),
+                         v_max=cert.v_max)
