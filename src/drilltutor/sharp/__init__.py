@@ -4,7 +4,8 @@
 the library can certify (re-verified with numpy eigenvalues); :func:`compare_methods` runs
 every method of :data:`METHODS` and compares it with the simulated attractor.  The new LMI
 and its derivation are in :mod:`drilltutor.sharp._modes`; the slope-restricted (Zames-Falb
-filter) extension is in :mod:`drilltutor.sharp._slope`.
+filter) extension is in :mod:`drilltutor.sharp._slope`; :func:`necessary_radius` bounds from
+below what any certificate of these families can reach (:mod:`drilltutor.sharp._necessary`).
 """
 
 from ._methods import BEST_METHODS as BEST_METHODS
@@ -25,6 +26,8 @@ from ._modes import ModeOptions as ModeOptions
 from ._modes import radius_from_certificate as radius_from_certificate
 from ._modes import solve_modes as solve_modes
 from ._modes import verify_modes as verify_modes
+from ._necessary import NecessaryBound as NecessaryBound
+from ._necessary import necessary_radius as necessary_radius
 from ._simcheck import IC_NAMES as IC_NAMES
 from ._simcheck import Attractor as Attractor
 from ._simcheck import LyapunovTrace as LyapunovTrace
@@ -50,5 +53,5 @@ __all__ = [
     "verify_modes", "IC_NAMES", "Attractor", "LyapunovTrace", "lyapunov_along",
     "simulated_attractor", "mode_facts_along", "MethodRow", "MethodsTable", "compare_methods",
     "SlopeCertificate", "SlopeOptions", "radius_slope", "solve_slope", "verify_slope",
-    "slope_facts_along", "slope_lyapunov_along",
+    "slope_facts_along", "slope_lyapunov_along", "NecessaryBound", "necessary_radius",
 ]

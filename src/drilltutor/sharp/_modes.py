@@ -61,9 +61,10 @@ level set instead of the paper's fixed ``V_max``); ``rho^2`` is minimised direct
 
 Verification.  The numbers are re-verified with numpy: every region matrix's largest
 eigenvalue, ``Gamma_0, Gamma_1, Q, S``; the radius is recomputed from the numeric
-certificate as ``rho^2 = max_q (V_max - 2 lambda Phi_s + q^T (M - eps E)^{-1} q) / eps`` with
-``eps`` the largest value for which ``M - eps E`` and ``S - eps I / 2`` are positive definite
-(times ``1 - 1e-6``).
+certificate as ``rho^2 = max_q (V_max - 2 lambda Phi_s + q^T (M - eps E)^{-1} q) / eps``
+minimised over the admissible ``eps`` (``M - eps E`` positive definite, ``S >= eps I / 2``;
+:func:`best_eps`).  Taking ``eps`` at its supremum instead inflates the radius by ~5%
+(``M - eps E`` nearly singular).
 
 Why the bound stops near 8x the simulated cycle (paper's point, N = 5)
 ----------------------------------------------------------------------
@@ -101,7 +102,7 @@ if TYPE_CHECKING:  # drilltutor.practical imports cvxpy: load it on first use on
     from ..practical import PracticalMatrices
 
 __all__ = ["ModeOptions", "ModeCertificate", "mode_regions", "solve_modes", "verify_modes",
-           "potential", "radius_from_certificate"]
+           "potential", "radius_from_certificate", "best_eps"]
 
 
 @dataclass(frozen=True)
@@ -481,17 +482,60 @@ def radius_from_certificate(pm: PracticalMatrices, cert: ModeCertificate) -> dic
     M = cert.P + S_N(pm.m, cert.S1, cert.S2)
     M = 0.5 * (M + M.T)
     d = 1.0 / np.sqrt(_eps_weights(pm))
-    eps = min(float(np.linalg.eigvalsh(d[:, None] * M * d[None, :])[0]),
-              2.0 * cert.S1, 2.0 * cert.S2) * (1.0 - 1e-6)
-    if not eps > 0:
-        return {"eps": eps, "rho": math.inf}
-    A = M - eps * np.diag(_eps_weights(pm))
+    eps_max = min(float(np.linalg.eigvalsh(d[:, None] * M * d[None, :])[0]),
+                  2.0 * cert.S1, 2.0 * cert.S2)
+    if not eps_max > 0:
+        return {"eps": eps_max, "rho": math.inf}
     lure = cert.lure if cert.lure > 0 else None
-    worst = -math.inf
-    for q in _shift_vectors(pm, cert.p, lure, k["f_lo"]):
-        worst = max(worst, float(q.ravel() @ np.linalg.solve(A, q.ravel())))
-    rho2 = (cert.v_max - 2.0 * cert.lure * k["phi_s"] + worst) / eps
-    return {"eps": eps, "rho": math.sqrt(rho2) if rho2 > 0 else math.inf}
+    qs = [q.ravel() for q in _shift_vectors(pm, cert.p, lure, k["f_lo"])]
+    W = np.diag(_eps_weights(pm))
+
+    def rho2(eps: float) -> float:
+        A = M - eps * W
+        worst = max(float(q @ np.linalg.solve(A, q)) for q in qs)
+        return (cert.v_max - 2.0 * cert.lure * k["phi_s"] + worst) / eps
+
+    eps, r2 = best_eps(rho2, eps_max)
+    return {"eps": eps, "rho": math.sqrt(r2) if r2 > 0 else math.inf}
+
+
+def best_eps(rho2, eps_max: float) -> tuple[float, float]:
+    """Minimise ``rho^2(eps)`` over ``0 < eps < eps_max`` (every such ``eps`` is valid).
+
+    Any ``eps`` for which ``M - eps E`` is positive definite and ``S >= eps I / 2`` gives a
+    ball; at ``eps -> eps_max`` the matrix ``M - eps E`` becomes singular and
+    ``q^T (M - eps E)^{-1} q`` blows up, so the best ``eps`` sits strictly inside (about
+    ``0.999 eps_max`` on the paper's data, 5% smaller radius than ``eps_max (1 - 1e-6)``).
+    A log-spaced grid in ``1 - eps / eps_max`` and a bounded Brent refinement; the
+    returned radius is the value of ``rho2`` at the returned ``eps`` (no extrapolation).
+
+    Parameters
+    ----------
+    rho2
+        Callable ``eps -> rho^2`` (finite for ``0 < eps < eps_max``).
+    eps_max
+        The supremum of the admissible ``eps``.
+
+    Returns
+    -------
+    tuple of float
+        ``(eps, rho2(eps))``.
+    """
+    from scipy.optimize import minimize_scalar
+
+    gaps = np.concatenate([np.logspace(-9, -1, 33), np.linspace(0.15, 0.95, 17)])
+    grid = eps_max * (1.0 - gaps)
+    vals = np.array([rho2(float(e)) for e in grid])
+    vals = np.where(np.isfinite(vals), vals, np.inf)
+    i = int(np.argmin(vals))
+    lo, hi = grid[min(i + 1, grid.size - 1)], grid[max(i - 1, 0)]
+    best_e, best_v = float(grid[i]), float(vals[i])
+    if hi > lo:
+        res = minimize_scalar(rho2, bounds=(float(lo), float(hi)), method="bounded",
+                              options={"xatol": 1e-12 * eps_max})
+        if np.isfinite(res.fun) and res.fun < best_v:
+            best_e, best_v = float(res.x), float(rho2(float(res.x)))
+    return best_e, best_v
 
 
 def verify_modes(pm: PracticalMatrices, cert: ModeCertificate,

@@ -83,6 +83,7 @@ from ._modes import (
     _gamma,
     _rows,
     _run,
+    best_eps,
     mode_regions,
     potential,
 )
@@ -394,9 +395,10 @@ def verify_slope(pm, cert: SlopeCertificate, opts: SlopeOptions) -> dict[str, fl
 def radius_slope(pm, cert: SlopeCertificate) -> dict[str, float]:
     """The certified radius recomputed from the numeric certificate.
 
-    ``eps`` is the largest value with ``Ma - eps diag(E, 0)`` positive definite (through the
-    Schur complement of the filter block) and ``S - eps I / 2 > 0`` (times ``1 - 1e-6``);
-    ``rho^2 = max_q (V_max - 2 lambda Phi_s + q^T (Ma - eps diag(E, 0))^{-1} q) / eps``.
+    ``rho^2 = max_q (V_max - 2 lambda Phi_s + q^T (Ma - eps diag(E, 0))^{-1} q) / eps``,
+    minimised (:func:`~drilltutor.sharp._modes.best_eps`) over the ``eps`` with
+    ``Ma - eps diag(E, 0)`` positive definite (its supremum through the Schur complement of
+    the filter block) and ``S >= eps I / 2``.
 
     Parameters
     ----------
@@ -419,16 +421,21 @@ def radius_slope(pm, cert: SlopeCertificate) -> dict[str, float]:
         return {"eps": -math.inf, "rho": math.inf}
     schur = Ma[:nZ, :nZ] - Ma[:nZ, nZ:] @ np.linalg.solve(B, Ma[nZ:, :nZ])
     d = 1.0 / np.sqrt(_eps_weights(pm))
-    eps = min(float(np.linalg.eigvalsh(d[:, None] * schur * d[None, :])[0]),
-              2.0 * cert.S1, 2.0 * cert.S2) * (1.0 - 1e-6)
-    if not eps > 0:
-        return {"eps": eps, "rho": math.inf}
-    A = Ma - eps * (Ez.T @ np.diag(_eps_weights(pm)) @ Ez)
-    qs = [cert.pa]
+    eps_max = min(float(np.linalg.eigvalsh(d[:, None] * schur * d[None, :])[0]),
+                  2.0 * cert.S1, 2.0 * cert.S2)
+    if not eps_max > 0:
+        return {"eps": eps_max, "rho": math.inf}
+    W = Ez.T @ np.diag(_eps_weights(pm)) @ Ez
+    qs = [cert.pa.ravel()]
     if cert.lure > 0:
-        e1 = np.zeros_like(cert.pa)
-        e1[0, 0] = 1.0
-        qs.append(cert.pa + cert.lure * k["f_lo"] * e1)
-    worst = max(float(q.ravel() @ np.linalg.solve(A, q.ravel())) for q in qs)
-    rho2 = (cert.v_max - 2.0 * cert.lure * k["phi_s"] + worst) / eps
-    return {"eps": eps, "rho": math.sqrt(rho2) if rho2 > 0 else math.inf}
+        e1 = np.zeros(cert.pa.size)
+        e1[0] = 1.0
+        qs.append(cert.pa.ravel() + cert.lure * k["f_lo"] * e1)
+
+    def rho2(eps: float) -> float:
+        A = Ma - eps * W
+        worst = max(float(q @ np.linalg.solve(A, q)) for q in qs)
+        return (cert.v_max - 2.0 * cert.lure * k["phi_s"] + worst) / eps
+
+    eps, r2 = best_eps(rho2, eps_max)
+    return {"eps": eps, "rho": math.sqrt(r2) if r2 > 0 else math.inf}
