@@ -71,7 +71,7 @@ def test_bound_above_simulated_attractor(slope):
 
 
 def test_filter_facts_hold_along_simulation(pm):
-    opts = SlopeOptions(poles=(0.05, 0.5, 5.0))
+    opts = SlopeOptions(poles=(0.05, 0.5, 5.0), torque_poles=(0.05, 2.0))
     for ic in ("rest", "perturbed", "large"):
         worst = slope_facts_along(pm, opts, PAPER, ic=ic, t_end=100.0)
         assert max(worst.values()) < 1e-9, (ic, worst)
@@ -102,3 +102,21 @@ def test_bad_poles(pm):
         solve_slope(pm, 0.01, SlopeOptions(poles=(0.005,)))
     with pytest.raises(ParameterError):
         solve_slope(pm, 0.01, SlopeOptions(poles=()))
+
+
+def test_torque_filters_certificate(pm):
+    opts = SlopeOptions(poles=(0.05,), torque_poles=(0.05, 0.5))
+    from drilltutor.parameters import mu_max, normalize
+
+    status, cert = solve_slope(pm, 0.97 * 2.0 * mu_max(normalize(), PAPER.kp), opts)
+    assert status == "optimal"
+    assert min(verify_slope(pm, cert, opts).values()) > 0
+    assert cert.Pa.shape[0] == pm.m.n_Z + 3
+    rho = radius_slope(pm, cert)["rho"]
+    att = simulated_attractor(PAPER, t_end=240.0, ics=("rest", "large"))
+    assert att.worst < rho
+    tr = slope_lyapunov_along(pm, cert, PAPER, ic="large", t_end=120.0)
+    assert tr.residual < 1e-3 and tr.V[-1] < tr.v_max
+    # the box is a fact about the applied torque: checked along a trajectory, not by the LMI
+    worst = slope_facts_along(pm, opts, PAPER, ic="large", t_end=100.0)
+    assert worst["torque box[a=0.05]"] <= 1e-12

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -156,7 +157,9 @@ def necessary_radius(N: int = 5, point: OperatingPoint | None = None, *,
         n += tp.size
     prob = cp.Problem(cp.Minimize(rho2), cons)
     try:
-        prob.solve(solver=cp.CLARABEL)
+        with warnings.catch_warnings():  # an inaccurate solve is reported in ``status``
+            warnings.simplefilter("ignore")
+            prob.solve(solver=cp.CLARABEL)
         status = str(prob.status)
     except cp.error.SolverError:
         status = "solver_error"

@@ -271,8 +271,9 @@ def slope_facts_along(pm, opts, point: OperatingPoint, *, ic: str = "rest",
 
     Checked (N m rad/s; positive beyond discretisation error = the assumption fails): the
     friction modes' facts (:func:`mode_facts_along`); per pole ``a``, the filter inequality
-    ``w (z - psi) - G(z) + eta >= 0`` and Jensen's ``eta >= G(psi)``; per mode, the upper
-    bound ``G(z) <= Phi_row + |s| z^2 / 2`` used in the LMI.  ``w = T - T0 - s z`` with ``T``
+    ``w (z - psi) - G(z) + eta >= 0`` and Jensen's ``eta >= G(psi)``; per torque pole, the
+    box ``|T0 + psi_T| <= T_max`` (relative to ``T_max``); per mode, the upper bound
+    ``G(z) <= Phi_row + |s| z^2 / 2`` used in the LMI.  ``w = T - T0 - s z`` with ``T``
     the simulator's applied friction; ``psi, eta`` are integrated exactly for ``z`` linear
     between samples, from ``psi(0) = z(0)``, ``eta(0) = G(z(0))``.
 
@@ -306,6 +307,9 @@ def slope_facts_along(pm, opts, point: OperatingPoint, *, ic: str = "rest",
     for i, a in enumerate(opts.poles):
         out[f"filter[a={a:g}]"] = float(np.max(-(w * (z - psi[i]) - Gz + eta[i]))) / scale
         out[f"jensen[a={a:g}]"] = float(np.max(convex_potential(pm, psi[i]) - eta[i])) / scale
+    for a in opts.torque_poles:  # T0 + psi_T in [-T_max, T_max]
+        y = _lowpass(r.t, r.friction - pm.T0, a) + pm.T0
+        out[f"torque box[a={a:g}]"] = float(np.max(np.abs(y)) - pm.t_max) / pm.t_max
     stuck = np.asarray(r.stuck, dtype=bool)
     masks = (~stuck & (r.z1 > 0), ~stuck & (r.z1 < 0), stuck)
     xb = np.zeros((z.size, pm.n_bar))
@@ -347,8 +351,11 @@ def slope_lyapunov_along(pm, cert, point: OperatingPoint, *, ic: str = "large",
     r = _simulate(point, ic, t_end=t_end, params=params, profile_every=profile_every)
     x, tp, d, Z = _projections(r, pm.m.N)
     psi, eta, _ = _filters(pm, r.t, r.z1 - point.omega0, cert.poles)
+    # torque filters: low-pass copies of the scaled friction deviation (as in the LMI)
+    fs = (r.friction - pm.T0) / pm.torque_unit
+    psi_t = np.array([_lowpass(r.t, fs, a) for a in cert.torque_poles]).reshape(-1, r.t.size)
     idx = np.clip(np.searchsorted(r.t, tp), 0, r.t.size - 1)
-    Za = np.concatenate([Z, psi[:, idx].T], axis=1)
+    Za = np.concatenate([Z, psi[:, idx].T, psi_t[:, idx].T], axis=1)
     w1 = cert.S1 + x * cert.R1
     w2 = cert.S2 + (1.0 - x) * cert.R2
     V = (np.einsum("ti,ij,tj->t", Za, cert.Pa, Za) + 2.0 * (Za @ cert.pa).ravel()

@@ -76,6 +76,7 @@ from ..theorem1 import S_N, he
 from ._modes import (
     _CAP,
     ModeOptions,
+    Region,
     _base,
     _consts,
     _eps_weights,
@@ -83,6 +84,7 @@ from ._modes import (
     _gamma,
     _rows,
     _run,
+    _unit,
     best_eps,
     mode_regions,
     potential,
@@ -99,7 +101,12 @@ class SlopeOptions:
     Parameters
     ----------
     poles
-        Filter rates ``a_i`` [1/s] (each must exceed ``tau0``); one virtual state each.
+        Filter rates ``a_i`` [1/s] (each must exceed ``tau0``) of the Zames-Falb filters of
+        ``z1~``; one virtual state ``psi`` (and one ``eta``) each.
+    torque_poles
+        Rates [1/s] of low-pass copies ``psi_T' = a (f - psi_T)`` of the friction deviation
+        (no multiplier: a bounded memory state, ``T0 + psi_T`` in ``[-T_max, T_max]`` since
+        the applied torque is; the box and its products enter every mode's S-procedure).
     shift, lure
         As :class:`drilltutor.sharp.ModeOptions` (free linear term, Lur'e potential).
     margin, slack, max_margin
@@ -107,6 +114,7 @@ class SlopeOptions:
     """
 
     poles: tuple[float, ...] = (0.05,)
+    torque_poles: tuple[float, ...] = ()
     shift: bool = True
     lure: bool = False
     margin: float = 1e-9
@@ -135,8 +143,8 @@ class SlopeCertificate:
         Lur'e weight ``lambda >= 0``.
     kappas : numpy.ndarray
         Weights ``kappa_i >= 0`` of the filter states ``eta_i`` in ``V``.
-    poles : tuple of float
-        The filter rates ``a_i``.
+    poles, torque_poles : tuple of float
+        The filter rates of ``z1~`` and of the friction deviation.
     tau0, v_max : float
         Decay multiplier and level ``V_max``.
     """
@@ -155,6 +163,7 @@ class SlopeCertificate:
     poles: tuple[float, ...]
     tau0: float
     v_max: float
+    torque_poles: tuple[float, ...] = ()
 
 
 def slope_lower(pm) -> float:
@@ -191,23 +200,39 @@ def convex_potential(pm, z: NDArray | float) -> NDArray[np.float64]:
     return potential(pm, z) - 0.5 * slope_lower(pm) * z**2
 
 
-def _layout(pm, poles: tuple[float, ...]) -> dict:
-    """Rows and maps on ``xa = [xi_bar; psi_1..psi_k]`` (``k = len(poles)``)."""
-    w, nb, nZ, k = _rows(pm), pm.n_bar, pm.m.n_Z, len(poles)
+def _layout(pm, poles: tuple[float, ...], torque_poles: tuple[float, ...] = ()) -> dict:
+    """Rows and maps on ``xa = [xi_bar; psi; psi_T]`` (one entry per pole)."""
+    w, nb, nZ = _rows(pm), pm.n_bar, pm.m.n_Z
+    k = len(poles) + len(torque_poles)
     na = nb + k
     J = np.hstack([np.eye(nb), np.zeros((nb, k))])
     psi = np.hstack([np.zeros((k, nb)), np.eye(k)])
-    z = w["pi1"] @ J
+    z, f = w["pi1"] @ J, w["f"] @ J
+    inputs = [(a, z) for a in poles] + [(a, f) for a in torque_poles]
     Fa = np.vstack([w["Ft"] @ J, psi])
-    Ga = np.vstack([w["G_Z"] @ J] + [a * (z - psi[i:i + 1]) for i, a in enumerate(poles)])
+    Ga = np.vstack([w["G_Z"] @ J] + [a * (u - psi[i:i + 1])
+                                     for i, (a, u) in enumerate(inputs)])
     Ez = np.hstack([np.eye(nZ), np.zeros((nZ, k))])
     s = slope_lower(pm) / pm.torque_unit
+    one = w["one"] @ J
+    tmax, t0 = pm.t_max_s, pm.T0_s
+    # T0 + psi_T stays in [-T_max, T_max]: a convex combination of applied torques
+    box = [r for i in range(len(poles), k)
+           for r in (psi[i:i + 1] + (tmax + t0) * one, (tmax - t0) * one - psi[i:i + 1])]
     return {"w": w, "J": J, "psi": psi, "z": z, "Fa": Fa, "Ga": Ga, "Ez": Ez, "na": na,
-            "one": w["one"] @ J, "wrow": (w["f"] - s * w["pi1"]) @ J, "s": s}
+            "one": one, "wrow": (w["f"] - s * w["pi1"]) @ J, "s": s, "box": box}
+
+
+def _lift(L, reg: Region) -> Region:
+    """A friction mode on ``xa``: its facts lifted, plus the torque filters' box."""
+    J = L["J"]
+    return Region(reg.name, tuple(r @ J for r in reg.rows) + tuple(_unit(b) for b in L["box"]),
+                  tuple(J.T @ C @ J for C in reg.quad),
+                  None if reg.equality is None else reg.equality @ J, reg.phi_row @ J)
 
 
 def _region_matrix(pm, L, reg, poles, c, tau0):
-    """Upper bound of ``V' + tau0 (V - V_max)`` on one friction mode (numpy or cvxpy)."""
+    """Upper bound of ``V' + tau0 (V - V_max)`` on one lifted friction mode (numpy or cvxpy)."""
     J, Fa, Ga, Ez, one, z = L["J"], L["Fa"], L["Ga"], L["Ez"], L["one"], L["z"]
     Pa, pa = c["Pa"], c["pa"]
     P, pZ = Pa[: Ez.shape[0], : Ez.shape[0]], pa[: Ez.shape[0]]
@@ -220,17 +245,16 @@ def _region_matrix(pm, L, reg, poles, c, tau0):
     px = pa - Ez.T @ pZ
     out = out + he(Fa.T @ Px @ Ga) + tau0 * (Fa.T @ Px @ Fa)
     out = out + he(one.T @ (px.T @ Ga)) + tau0 * he(Fa.T @ px @ one)
-    phi = reg.phi_row @ J
+    phi = reg.phi_row
     gbound = 0.5 * he(phi.T @ one) + (0.5 * abs(L["s"])) * (z.T @ z)  # G(z) <= this
     for i, a in enumerate(poles):
         zf = z - L["psi"][i:i + 1]
         out = out + c["kappas"][i] * ((0.5 * (a - tau0)) * he(L["wrow"].T @ zf)
                                       + tau0 * gbound)
-    for t, C in zip(c["taus"], _facts(reg, L["w"]["one"]), strict=True):
-        out = out + t * (J.T @ C @ J)
+    for t, C in zip(c["taus"], _facts(reg, one), strict=True):
+        out = out + t * C
     if reg.equality is not None and c["lam"] is not None:
-        eq = reg.equality @ J
-        out = out + eq.T @ c["lam"] + c["lam"].T @ eq
+        out = out + reg.equality.T @ c["lam"] + c["lam"].T @ reg.equality
     if c["lure"] is not None:
         out = out + (tau0 * c["lure"]) * he(phi.T @ one)
     return out
@@ -250,8 +274,9 @@ def _build(pm, tau0: float, opts: SlopeOptions):
     import cvxpy as cp
 
     _check_poles(opts.poles, tau0)
-    L, k = _layout(pm, opts.poles), _consts(pm)
-    nZa = pm.m.n_Z + len(opts.poles)
+    _check_poles(opts.torque_poles, tau0, empty=True)
+    L, k = _layout(pm, opts.poles, opts.torque_poles), _consts(pm)
+    nZa = pm.m.n_Z + len(opts.poles) + len(opts.torque_poles)
     nb = L["na"]
     v = {"Pa": cp.Variable((nZa, nZa), symmetric=True),
          "pa": cp.Variable((nZa, 1)) if opts.shift else np.zeros((nZa, 1)),
@@ -261,9 +286,9 @@ def _build(pm, tau0: float, opts: SlopeOptions):
          "kappas": cp.Variable(len(opts.poles), nonneg=True), "Qs": [], "taus": [],
          "lams": []}
     cons = [v["S1"] >= 0.5, v["S2"] >= 0.5, v["kappas"] <= _CAP]
-    for reg in mode_regions(pm, opts.modes()):
+    for reg in (_lift(L, r) for r in mode_regions(pm, opts.modes())):
         Q = cp.Variable((2, 2), symmetric=True)
-        tv = cp.Variable(len(_facts(reg, L["w"]["one"])), nonneg=True)
+        tv = cp.Variable(len(_facts(reg, L["one"])), nonneg=True)
         lam = None if reg.equality is None else cp.Variable((reg.equality.shape[0], nb))
         c = dict(v, Q=Q, taus=[tv[i] for i in range(tv.size)], lam=lam,
                  kappas=[v["kappas"][i] for i in range(len(opts.poles))])
@@ -287,14 +312,14 @@ def _build(pm, tau0: float, opts: SlopeOptions):
     return v, cons
 
 
-def _check_poles(poles, tau0: float) -> None:
+def _check_poles(poles, tau0: float, empty: bool = False) -> None:
     from ..errors import ParameterError
 
-    if not poles or any(not (math.isfinite(a) and a > tau0) for a in poles):
+    if (not poles and not empty) or any(not (math.isfinite(a) and a > tau0) for a in poles):
         raise ParameterError(f"poles must be finite and > tau0 = {tau0:g}, got {poles!r}")
 
 
-def _certificate(v, tau0: float, poles) -> SlopeCertificate:
+def _certificate(v, tau0: float, poles, torque_poles=()) -> SlopeCertificate:
     def val(x):
         return np.asarray(x.value if hasattr(x, "value") else x, dtype=float)
 
@@ -308,7 +333,8 @@ def _certificate(v, tau0: float, poles) -> SlopeCertificate:
         lams=tuple(None if lam is None else val(lam) for lam in v["lams"]),
         lure=0.0 if v["lure"] is None else max(float(v["lure"].value), 0.0),
         kappas=np.maximum(val(v["kappas"]), 0.0), poles=tuple(float(a) for a in poles),
-        tau0=float(tau0), v_max=float(v["v_max"].value))
+        tau0=float(tau0), v_max=float(v["v_max"].value),
+        torque_poles=tuple(float(a) for a in torque_poles))
 
 
 def solve_slope(pm, tau0: float, opts: SlopeOptions):
@@ -342,7 +368,7 @@ def solve_slope(pm, tau0: float, opts: SlopeOptions):
                                          v["t"] <= opts.max_margin]))
         if v["Pa"].value is None:
             continue
-        cert = _certificate(v, tau0, opts.poles)
+        cert = _certificate(v, tau0, opts.poles, opts.torque_poles)
         if v["t"].value is None or float(v["t"].value) <= 0:
             continue
         if status == "optimal" and min(verify_slope(pm, cert, opts).values()) > 0:
@@ -375,13 +401,13 @@ def verify_slope(pm, cert: SlopeCertificate, opts: SlopeOptions) -> dict[str, fl
         :func:`verify_modes`), ``S``, ``filter`` (smallest eigenvalue of the filter block of
         ``Pa``) and ``pole`` (``min a_i - tau0``).
     """
-    L = _layout(pm, cert.poles)
+    L = _layout(pm, cert.poles, cert.torque_poles)
     lure = cert.lure if opts.lure else None
     nZ = pm.m.n_Z
     out = {"S": float(min(cert.S1, cert.S2)),
            "filter": float(np.linalg.eigvalsh(cert.Pa[nZ:, nZ:])[0]),
-           "pole": float(min(cert.poles) - cert.tau0)}
-    for i, reg in enumerate(mode_regions(pm, opts.modes())):
+           "pole": float(min(cert.poles + cert.torque_poles) - cert.tau0)}
+    for i, reg in enumerate(_lift(L, r) for r in mode_regions(pm, opts.modes())):
         X = _region_matrix(pm, L, reg, cert.poles, _values(cert, i, lure), cert.tau0)
         tag = reg.name.split(" (")[0]
         out[f"Xi[{tag}]"] = float(-np.linalg.eigvalsh(0.5 * (X + X.T))[-1])
@@ -413,7 +439,7 @@ def radius_slope(pm, cert: SlopeCertificate) -> dict[str, float]:
         ``eps`` and ``rho`` (``inf`` when the certificate gives no ball).
     """
     k, nZ = _consts(pm), pm.m.n_Z
-    Ez = np.hstack([np.eye(nZ), np.zeros((nZ, len(cert.poles)))])
+    Ez = np.hstack([np.eye(nZ), np.zeros((nZ, len(cert.poles) + len(cert.torque_poles)))])
     Ma = cert.Pa + Ez.T @ S_N(pm.m, cert.S1, cert.S2) @ Ez
     Ma = 0.5 * (Ma + Ma.T)
     B = Ma[nZ:, nZ:]
