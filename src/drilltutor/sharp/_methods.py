@@ -405,7 +405,8 @@ def run_method(method: str, N: int = 5, point: OperatingPoint | None = None, *,
 
 
 #: Methods tried by :func:`best_bound` (fast ones; ``"piecewise"`` never beat ``"stick"``
-#: on the paper's data and takes ~35 s at N = 5, ``"lure"`` never beat ``"shifted"``).
+#: on the paper's data and takes ~35 s at N = 5, ``"lure"`` never beat ``"shifted"``, and
+#: ``"slope"`` is within 0.02% of ``"shifted"`` at N = 3, 5, 7 for about twice the time).
 BEST_METHODS: tuple[str, ...] = ("stick", "shifted")
 
 #: The single ``tau0`` fraction :func:`best_bound` gives the mode methods (time budget).

@@ -69,20 +69,27 @@ minimised over the admissible ``eps`` (``M - eps E`` positive definite, ``S >= e
 Why the bound stops near 8x the simulated cycle (paper's point, N = 5)
 ----------------------------------------------------------------------
 Evaluated on the simulator's states, the certified ``V`` stays below ``0.02-0.03 V_max`` on
-the cycle: the ellipsoid's shape is not the loss (``sqrt(max_cycle V / eps)`` is about 24,
+the cycle: the ellipsoid's shape is not the loss (``sqrt(max_cycle V / eps)`` is about 26,
 close to the cycle's 19.1); the level ``V_max`` is.  For a quadratic-in-``xi_bar`` bound
 the S-procedure with the single constraint ``V >= V_max`` is lossless, so the multiplier
 ``tau0`` is what any such certificate can use; far from the equilibrium it must not exceed
 the decay rate of the linear loop (``tau0 < 2 mu_max = 0.0155``, the top-boundary
 reflection limit of the paper's Eq. (23)), so inside the level set ``V`` may only grow at
 ``tau0 (V_max - V)``.  On the simulated cycle itself the shifted certificate has
-``max dV/dt = 0.0146 V_max`` per second against ``tau0 (V_max - V) = 0.0147 V_max``: the
-certificate is tight *on the true trajectory*, and ``V_max`` is pinned by
-``max_cycle V' / tau0``.  Splitting the friction law over speed intervals
-(``"piecewise"``), separate ``tau0`` per mode, larger ``N``, the sign and tangent facts and
-the Lur'e potential (whose derivative vanishes while stuck) do not change that balance;
-the shifted centre gains ~10%.  A functional that is not quadratic in ``xi_bar`` across
-the stick/slip switch (piecewise quadratic per mode, continuous on ``theta = 0``) is the next step.
+``max dV/dt = 0.97 tau0 V_max`` and ``dV/dt + tau0 (V - V_max) <= -0.02 tau0 V_max``: the
+certificate is nearly tight *on the true trajectory*, and ``V_max`` is pinned by
+``max_cycle V' / tau0``.  The level set is longest (semi-axis ~156) along ``z1~`` and the
+mean string speed ``X_0`` together: the slowest, weakly damped mode of the linear loop.
+
+:func:`drilltutor.sharp.necessary_radius` makes this quantitative: requiring only the
+integrated dissipation inequality on the simulated states (from rest, perturbed and from
+three times the paper's large energy) and the ball condition, *no* functional of this
+family reaches below ``rho = 116`` at ``N = 5`` (6.1 times the cycle), whatever friction
+facts or multipliers are used to prove it; the certified 152 is 1.31 times that.
+Splitting the friction law over speed intervals (``"piecewise"``), separate ``tau0`` per
+mode, larger ``N``, the sign and tangent facts, the Lur'e potential (whose derivative
+vanishes while stuck) and the slope restriction through Zames-Falb filters
+(:mod:`drilltutor.sharp._slope`) do not change that balance; the shifted centre gains ~10%.
 """
 
 from __future__ import annotations

@@ -60,7 +60,20 @@ Verification re-computes with numpy every region matrix's largest eigenvalue, ``
 ``Gamma_0, Gamma_1``, ``S`` and the filter block of ``Ma``; the radius is recomputed from the
 numeric certificate (:func:`radius_slope`).  :func:`drilltutor.sharp.slope_facts_along`
 integrates ``psi, eta`` along simulated trajectories and checks the filter inequality,
-``eta >= G(psi)`` and the mode bounds on ``G``.
+``eta >= G(psi)``, the torque filters' box and the mode bounds on ``G``.
+
+How far it gets (paper's point, ``tau0 = 0.97 * 2 mu_max``)
+----------------------------------------------------------
+``rho = 157.83 / 152.02 / 150.87`` at ``N = 3 / 5 / 7`` against ``157.83 / 152.04 / 150.85``
+for ``"shifted"``: the slope information is valid and verified but inactive.  The optimal
+``kappa`` is ~``3e-5`` (the Zames-Falb term is almost switched off) and the ``psi`` block of
+``Pa`` is large (~``6e3``): the LMI keeps the filter state out of ``V`` instead of using it.
+Two torque filters give 154.8 at ``N = 3`` and nothing at ``N = 5``.  Yet the family itself
+has room: :func:`drilltutor.sharp.necessary_radius` with one ``psi`` (pole 0.05) reaches
+~84 on the simulated trajectories against 116 without it.  The loss is that the
+S-procedure must hold for *every* value of the virtual state, whereas along solutions
+``psi`` is tied to the past of ``z1~``; the only link the LMI sees is the filter dynamics
+(and the monotonicity, which bounds the friction, not ``psi``).
 """
 
 from __future__ import annotations
