@@ -16,6 +16,7 @@ from ._methods import MethodResult as MethodResult
 from ._methods import best_bound as best_bound
 from ._methods import bound_lure as bound_lure
 from ._methods import bound_modes as bound_modes
+from ._methods import bound_nested as bound_nested
 from ._methods import bound_piecewise as bound_piecewise
 from ._methods import bound_shifted as bound_shifted
 from ._methods import bound_slope as bound_slope
@@ -28,6 +29,11 @@ from ._modes import solve_modes as solve_modes
 from ._modes import verify_modes as verify_modes
 from ._necessary import NecessaryBound as NecessaryBound
 from ._necessary import necessary_radius as necessary_radius
+from ._nested import NestedCertificate as NestedCertificate
+from ._nested import NestedOptions as NestedOptions
+from ._nested import radius_nested as radius_nested
+from ._nested import solve_nested as solve_nested
+from ._nested import verify_nested as verify_nested
 from ._simcheck import IC_NAMES as IC_NAMES
 from ._simcheck import Attractor as Attractor
 from ._simcheck import LyapunovTrace as LyapunovTrace
@@ -54,4 +60,6 @@ __all__ = [
     "simulated_attractor", "mode_facts_along", "MethodRow", "MethodsTable", "compare_methods",
     "SlopeCertificate", "SlopeOptions", "radius_slope", "solve_slope", "verify_slope",
     "slope_facts_along", "slope_lyapunov_along", "NecessaryBound", "necessary_radius",
+    "bound_nested", "NestedCertificate", "NestedOptions", "radius_nested", "solve_nested",
+    "verify_nested",
 ]

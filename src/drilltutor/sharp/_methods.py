@@ -29,6 +29,11 @@ Methods (:data:`METHODS`)
     monotone, the stick jump included) through a first-order Zames-Falb filter: virtual
     states ``psi`` (low-pass of ``z1~``) in the quadratic part of ``V`` and ``eta``
     (low-pass of the convex potential) with weight ``kappa`` (:mod:`drilltutor.sharp._slope`).
+``"nested"``
+    A ``"shifted"`` certificate ``V1`` first; then a second functional ``V2`` that only has
+    to decrease inside ``{V1 <= V1_max}`` (S-procedure on ``V1_max - V1 >= 0``), so its decay
+    multiplier may exceed ``2 mu_max``; the ball uses both level sets
+    (:mod:`drilltutor.sharp._nested`).
 """
 
 from __future__ import annotations
@@ -36,21 +41,24 @@ from __future__ import annotations
 import math
 import time
 from concurrent.futures import Executor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from .. import validate
 from ..operating import OperatingPoint, as_point
 from ..parameters import NormalizedParameters
 from ._modes import ModeOptions, radius_from_certificate, solve_modes, verify_modes
+from ._nested import NestedOptions, radius_nested, solve_nested, verify_nested
 from ._slope import SlopeOptions, radius_slope, solve_slope, verify_slope
 
 __all__ = ["METHODS", "MethodResult", "BestBound", "bound_stick", "bound_piecewise",
-           "bound_modes", "bound_shifted", "bound_lure", "bound_slope", "run_method",
+           "bound_modes", "bound_shifted", "bound_lure", "bound_slope", "bound_nested",
+           "run_method",
            "best_bound",
            "TAU0_FRACTIONS", "BEST_METHODS"]
 
-METHODS: tuple[str, ...] = ("stick", "piecewise", "modes", "shifted", "lure", "slope")
+METHODS: tuple[str, ...] = ("stick", "piecewise", "modes", "shifted", "lure", "slope",
+                             "nested")
 
 #: Fractions of ``2 mu_max`` (the paper's Eq. (23)) tried for ``tau0`` by the mode methods.
 TAU0_FRACTIONS: tuple[float, ...] = (0.97, 0.99)
@@ -367,6 +375,68 @@ def bound_slope(N: int = 5, point: OperatingPoint | None = None, *,
     return _checked_modes("slope", N, point, params, executor, fractions)
 
 
+def _nested_job(job: tuple) -> dict[str, Any]:
+    """Step 2 of ``"nested"`` at one rate factor (top level: picklable for process pools)."""
+    from ..practical import build_practical
+
+    params, point, N, tau2, first, opts = job
+    pm = build_practical(params, point.kp, point.ki, N, point.omega0)
+    status, cert = solve_nested(pm, first, tau2, opts)
+    if cert is None:
+        verdict = "infeasible" if status == "infeasible" else "inconclusive"
+        return {"status": status, "verdict": verdict, "bound": math.inf, "margins": {},
+                "cert": None, "tau0": tau2}
+    margins = verify_nested(pm, cert, opts)
+    rho = radius_nested(pm, cert)["rho"]
+    ok = status == "optimal" and all(v > 0 for v in margins.values()) and math.isfinite(rho)
+    return {"status": status, "verdict": "feasible" if ok else "inconclusive",
+            "bound": rho if ok else math.inf, "margins": margins, "cert": cert, "tau0": tau2}
+
+
+def bound_nested(N: int = 5, point: OperatingPoint | None = None, *,
+                 params: NormalizedParameters | None = None, executor: Executor | None = None,
+                 fractions: tuple[float, ...] = TAU0_FRACTIONS,
+                 options: NestedOptions | None = None) -> MethodResult:
+    """Method ``"nested"``: a faster-decaying second functional inside ``"shifted"``'s set.
+
+    Parameters
+    ----------
+    N, point, params, executor, fractions
+        As :func:`bound_shifted` (``fractions`` are those of step 1).
+    options
+        :class:`drilltutor.sharp.NestedOptions` (the step-2 rates; default the class's).
+
+    Returns
+    -------
+    MethodResult
+        ``tau0`` is the step-2 rate; the certificate is a
+        :class:`drilltutor.sharp.NestedCertificate`; when step 1 fails, its result.
+    """
+    from ..parallel import map_jobs
+    from ..parameters import mu_max, normalize
+
+    N, point = _check(N, point, params)
+    t = time.perf_counter()
+    first = _modes("shifted", N, point, params, executor, _fractions(fractions))
+    if first.verdict != "feasible":
+        return MethodResult("nested", math.inf, first.verdict, first.margins, first.tau0,
+                            time.perf_counter() - t, N, point, "step 1: " + first.status)
+    opts = NestedOptions() if options is None else options
+    tau_max = 2.0 * mu_max(normalize() if params is None else params, point.kp)
+    jobs = [(params, point, N, f * tau_max, first.certificate, opts)
+            for f in opts.rate_factors]
+    res = map_jobs(_nested_job, jobs, executor=executor, progress=False)
+    feas = [r for r in res if r["verdict"] == "feasible"]
+    if not feas:  # step 1 alone is still a verified bound: report it as such
+        return replace(first, method="nested", seconds=time.perf_counter() - t,
+                       status="step 2 not verified; step 1 bound")
+    best = min(feas, key=lambda r: r["bound"])
+    return MethodResult(method="nested", bound_H=best["bound"], verdict="feasible",
+                        margins=best["margins"], tau0=best["tau0"],
+                        seconds=time.perf_counter() - t, N=N, point=point,
+                        status=best["status"], certificate=best["cert"])
+
+
 def _fractions(fractions) -> tuple[float, ...]:
     out = tuple(validate.in_range("fractions", f, 0.0, 1.0, lo_open=True, hi_open=True)
                 for f in fractions)
@@ -378,7 +448,8 @@ def _fractions(fractions) -> tuple[float, ...]:
 
 
 _RUNNERS = {"stick": bound_stick, "piecewise": bound_piecewise, "modes": bound_modes,
-            "shifted": bound_shifted, "lure": bound_lure, "slope": bound_slope}
+            "shifted": bound_shifted, "lure": bound_lure, "slope": bound_slope,
+            "nested": bound_nested}
 
 
 def run_method(method: str, N: int = 5, point: OperatingPoint | None = None, *,
