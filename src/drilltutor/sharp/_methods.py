@@ -410,7 +410,8 @@ def bound_nested(N: int = 5, point: OperatingPoint | None = None, *,
     -------
     MethodResult
         ``tau0`` is the step-2 rate; the certificate is a
-        :class:`drilltutor.sharp.NestedCertificate`; when step 1 fails, its result.
+        :class:`drilltutor.sharp.NestedCertificate`; when step 1 fails, its result; when
+        step 2 fails or is not tighter, step 1's (verified) result and certificate.
     """
     from ..parallel import map_jobs
     from ..parameters import mu_max, normalize
@@ -427,10 +428,11 @@ def bound_nested(N: int = 5, point: OperatingPoint | None = None, *,
             for f in opts.rate_factors]
     res = map_jobs(_nested_job, jobs, executor=executor, progress=False)
     feas = [r for r in res if r["verdict"] == "feasible"]
-    if not feas:  # step 1 alone is still a verified bound: report it as such
+    best = min(feas, key=lambda r: r["bound"]) if feas else None
+    if best is None or best["bound"] >= first.bound_H:
+        # step 1 alone is a verified bound too: report it when step 2 does not improve it
         return replace(first, method="nested", seconds=time.perf_counter() - t,
-                       status="step 2 not verified; step 1 bound")
-    best = min(feas, key=lambda r: r["bound"])
+                       status="step 2 not verified or not tighter; step 1 bound")
     return MethodResult(method="nested", bound_H=best["bound"], verdict="feasible",
                         margins=best["margins"], tau0=best["tau0"],
                         seconds=time.perf_counter() - t, N=N, point=point,
@@ -477,11 +479,29 @@ def run_method(method: str, N: int = 5, point: OperatingPoint | None = None, *,
 
 #: Methods tried by :func:`best_bound` (fast ones; ``"piecewise"`` never beat ``"stick"``
 #: on the paper's data and takes ~35 s at N = 5, ``"lure"`` never beat ``"shifted"``, and
-#: ``"slope"`` is within 0.02% of ``"shifted"`` at N = 3, 5, 7 for about twice the time).
-BEST_METHODS: tuple[str, ...] = ("stick", "shifted")
+#: ``"slope"`` is within 0.02% of ``"shifted"`` at N = 3, 5, 7 for about twice the time;
+#: ``"nested"`` starts from ``"shifted"`` and falls back to it when its step 2 fails, so
+#: ``"shifted"`` itself is not run twice).
+BEST_METHODS: tuple[str, ...] = ("stick", "nested")
 
 #: The single ``tau0`` fraction :func:`best_bound` gives the mode methods (time budget).
 BEST_FRACTIONS: tuple[float, ...] = (0.98,)
+
+
+#: The single step-2 rate (times ``2 mu_max``) :func:`best_bound` gives ``"nested"``: the
+#: best of (8, 11, 15) at N = 3, 5, 7 on the paper's data, one solve instead of three.
+BEST_NESTED = NestedOptions(rate_factors=(11.0,))
+
+
+def _best_run(method: str, N: int, point: OperatingPoint, params, executor) -> MethodResult:
+    """One method of :func:`best_bound` with its reduced (time-budget) settings."""
+    if method == "stick":
+        return _practical(method, N, point, params, quick=True)
+    if method == "nested":
+        return bound_nested(N, point, params=params, executor=executor,
+                            fractions=BEST_FRACTIONS, options=BEST_NESTED)
+    return run_method(method, N, point, params=params, executor=executor,
+                      fractions=BEST_FRACTIONS)
 
 
 def best_bound(N: int, point: OperatingPoint | None = None, *,
@@ -507,9 +527,7 @@ def best_bound(N: int, point: OperatingPoint | None = None, *,
     """
     N, point = _check(N, point, params)
     t = time.perf_counter()
-    tried = tuple(_practical(m, N, point, params, quick=True) if m == "stick" else
-                  run_method(m, N, point, params=params, executor=executor,
-                             fractions=BEST_FRACTIONS) for m in BEST_METHODS)
+    tried = tuple(_best_run(m, N, point, params, executor) for m in BEST_METHODS)
     feas = [r for r in tried if r.verdict == "feasible"]
     if feas:
         win = min(feas, key=lambda r: r.bound_H)

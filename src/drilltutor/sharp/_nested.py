@@ -84,7 +84,7 @@ class NestedOptions:
         :class:`~drilltutor.sharp.ModeOptions`.
     """
 
-    rate_factors: tuple[float, ...] = (8.0, 15.0)
+    rate_factors: tuple[float, ...] = (8.0, 11.0, 15.0)
     margin: float = 1e-9
     slack: float = 0.01
     max_margin: float = 1e-2
