@@ -32,10 +32,20 @@ with ``k = mu / V1_max``, ``Mc = P2 + S_N(S2) + k (P1 + S_N(S1))``, ``qc = p2 + 
 (``sigma`` and ``mu`` multiply ``V1 / V1_max``: with ``V1_max ~ 2e4`` unscaled multipliers
 of ``1e-4`` next to others of ``1e3`` leave the solver inaccurate.)
 
-How far it gets (paper's point, step 1 at ``tau1 = 0.97 * 2 mu_max``): at N = 5,
-``tau2 = 8 * 2 mu_max`` gives 129.5 and ``15 * 2 mu_max`` 129.4, against 152.0 for step 1
-alone; ``tau2 <= 3 * 2 mu_max`` does not improve on step 1 (the S-procedure term is too
-weak when the rate gain is small).
+How far it gets (paper's point, step 1 from ``"shifted"``; default rates 8, 11, 15 times
+``2 mu_max``): 150.3 / 128.1 / 118.9 at N = 3 / 5 / 7 against 157.8 / 152.0 / 150.9 for
+step 1 alone (6.7 times the simulated cycle at N = 5).  Rates of 3 or less do not improve
+on step 1 (the S-procedure term is too weak when the rate gain is small); 30 and more
+leave the solver off scale.  A third level inside both sets (tried, not kept) reaches
+~125 at N = 5 before the margin maximisation, and no verifiable interior point at 1% slack.
+
+Why it stops.  ``sigma (1 - V1 / V1_max)`` helps only *outside* ``Omega1`` and costs
+strictness inside, so ``V2`` must still decay at ``tau2`` everywhere in the large ``Omega1``
+(radius ~150), including states along the slow, weakly damped mode that the true dynamics
+damps at ``mu_max``.  The set ``{V2 <= V2_max}`` has to cover them.  The resulting
+intersection is longest along ``z1~`` (semi-axis ~126); on the simulated cycle
+``V2 <= 0.04 V2_max`` and ``dV2/dt + tau2 (V2 - V2_max) <= -0.79 tau2 V2_max``, so the
+cycle is not what binds.
 
 Verification recomputes with numpy every margin of *both* steps (the step-1 margins are
 reported with the prefix ``first:``); the bound is reported only when all are positive.
