@@ -489,7 +489,7 @@ BEST_FRACTIONS: tuple[float, ...] = (0.98,)
 
 
 #: The single step-2 rate (times ``2 mu_max``) :func:`best_bound` gives ``"nested"``: the
-#: best of (8, 11, 15) at N = 3, 5, 7 on the paper's data, one solve instead of three.
+#: best of (8, 11, 15) at N = 5, 7 on the paper's data, one solve instead of three.
 BEST_NESTED = NestedOptions(rate_factors=(11.0,))
 
 

@@ -91,7 +91,7 @@ mode, larger ``N``, the sign and tangent facts, the Lur'e potential (whose deriv
 vanishes while stuck) and the slope restriction through Zames-Falb filters
 (:mod:`drilltutor.sharp._slope`) do not change that balance; the shifted centre gains ~10%.
 Lifting the cap on ``tau0`` does: a second functional that only has to decrease inside the
-first certified level set (:mod:`drilltutor.sharp._nested`) certifies 128 at N = 5.
+first certified level set (:mod:`drilltutor.sharp._nested`) certifies 126 at N = 5.
 """
 
 from __future__ import annotations

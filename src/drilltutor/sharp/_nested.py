@@ -33,11 +33,14 @@ with ``k = mu / V1_max``, ``Mc = P2 + S_N(S2) + k (P1 + S_N(S1))``, ``qc = p2 + 
 of ``1e-4`` next to others of ``1e3`` leave the solver inaccurate.)
 
 How far it gets (paper's point, step 1 from ``"shifted"``; default rates 8, 11, 15 times
-``2 mu_max``): 150.3 / 128.1 / 118.9 at N = 3 / 5 / 7 against 157.8 / 152.0 / 150.9 for
-step 1 alone (6.7 times the simulated cycle at N = 5).  Rates of 3 or less do not improve
-on step 1 (the S-procedure term is too weak when the rate gain is small); 30 and more
-leave the solver off scale.  A third level inside both sets (tried, not kept) reaches
-~125 at N = 5 before the margin maximisation, and no verifiable interior point at 1% slack.
+``2 mu_max``): 150.3 / 126.3 / 117.2 at N = 3 / 5 / 7 against 157.8 / 152.0 / 150.9 for
+step 1 alone (6.6 times the simulated cycle at N = 5).  The first, radius-minimising solve
+reaches 125.1 at N = 5; the verified interior point costs the rest.  Adding the
+Zames-Falb filter state of :mod:`._slope` to step 2 leaves 125.0: inactive here too.
+Rates of 3 or less do not improve on step 1 (the S-procedure term is too weak when the
+rate gain is small); 30 and more leave the solver off scale.  A third level inside both
+sets (tried, not kept) gets no lower in its first solve (125.4) and has no verifiable
+interior point at 1% slack.
 
 Why it stops.  ``sigma (1 - V1 / V1_max)`` helps only *outside* ``Omega1`` and costs
 strictness inside, so ``V2`` must still decay at ``tau2`` everywhere in the large ``Omega1``
@@ -239,7 +242,8 @@ def solve_nested(pm, first: ModeCertificate, tau2: float, opts: NestedOptions):
     if target is None or not math.isfinite(float(target)):
         return status, None
     target, cert = float(target), None
-    for slack in (opts.slack, 5.0 * opts.slack, 100.0 * opts.slack):
+    # a finer ladder than _modes: step 2 loses ~3% of radius per rung at 5x
+    for slack in tuple(f * opts.slack for f in (1.0, 2.0, 3.0, 5.0, 100.0)):
         status = _run(cp.Problem(cp.Maximize(v["t"]),
                                  cons + [v["rho2"] <= (1.0 + slack) * target,
                                          v["t"] <= opts.max_margin]))
