@@ -24,6 +24,16 @@ Methods (:data:`METHODS`)
     off the equilibrium, towards the stick-slip cycle).
 ``"lure"``
     ``"shifted"`` plus the Lur'e-Postnikov term ``2 lambda int_0^{z1~} (T_nl - T0)``.
+``"slope"``
+    ``"shifted"`` plus the slope restriction of the friction law (``T - s theta``
+    monotone, the stick jump included) through a first-order Zames-Falb filter: virtual
+    states ``psi`` (low-pass of ``z1~``) in the quadratic part of ``V`` and ``eta``
+    (low-pass of the convex potential) with weight ``kappa`` (:mod:`drilltutor.sharp._slope`).
+``"nested"``
+    A ``"shifted"`` certificate ``V1`` first; then a second functional ``V2`` that only has
+    to decrease inside ``{V1 <= V1_max}`` (S-procedure on ``V1_max - V1 >= 0``), so its decay
+    multiplier may exceed ``2 mu_max``; the ball uses both level sets
+    (:mod:`drilltutor.sharp._nested`).
 """
 
 from __future__ import annotations
@@ -31,19 +41,24 @@ from __future__ import annotations
 import math
 import time
 from concurrent.futures import Executor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from .. import validate
 from ..operating import OperatingPoint, as_point
 from ..parameters import NormalizedParameters
 from ._modes import ModeOptions, radius_from_certificate, solve_modes, verify_modes
+from ._nested import NestedOptions, radius_nested, solve_nested, verify_nested
+from ._slope import SlopeOptions, radius_slope, solve_slope, verify_slope
 
 __all__ = ["METHODS", "MethodResult", "BestBound", "bound_stick", "bound_piecewise",
-           "bound_modes", "bound_shifted", "bound_lure", "run_method", "best_bound",
+           "bound_modes", "bound_shifted", "bound_lure", "bound_slope", "bound_nested",
+           "run_method",
+           "best_bound",
            "TAU0_FRACTIONS", "BEST_METHODS"]
 
-METHODS: tuple[str, ...] = ("stick", "piecewise", "modes", "shifted", "lure")
+METHODS: tuple[str, ...] = ("stick", "piecewise", "modes", "shifted", "lure", "slope",
+                             "nested")
 
 #: Fractions of ``2 mu_max`` (the paper's Eq. (23)) tried for ``tau0`` by the mode methods.
 TAU0_FRACTIONS: tuple[float, ...] = (0.97, 0.99)
@@ -55,7 +70,12 @@ _MODE_OPTIONS = {
     "modes": ModeOptions(shift=False, lure=False),
     "shifted": ModeOptions(shift=True, lure=False),
     "lure": ModeOptions(shift=True, lure=True),
+    "slope": SlopeOptions(),
 }
+
+#: Solve, verify and radius functions of each options type (mode and slope certificates).
+_SOLVERS = {ModeOptions: (solve_modes, verify_modes, radius_from_certificate),
+            SlopeOptions: (solve_slope, verify_slope, radius_slope)}
 
 
 @dataclass(frozen=True)
@@ -232,13 +252,14 @@ def _mode_job(job: tuple) -> dict[str, Any]:
 
     params, point, N, tau0, opts = job
     pm = build_practical(params, point.kp, point.ki, N, point.omega0)
-    status, cert = solve_modes(pm, tau0, opts)
+    solve, verify, radius = _SOLVERS[type(opts)]
+    status, cert = solve(pm, tau0, opts)
     if cert is None:
         verdict = "infeasible" if status == "infeasible" else "inconclusive"
         return {"status": status, "verdict": verdict, "bound": math.inf, "margins": {},
                 "cert": None, "tau0": tau0}
-    margins = verify_modes(pm, cert, opts)
-    rho = radius_from_certificate(pm, cert)["rho"]
+    margins = verify(pm, cert, opts)
+    rho = radius(pm, cert)["rho"]
     ok = status == "optimal" and all(v > 0 for v in margins.values()) and math.isfinite(rho)
     return {"status": status, "verdict": "feasible" if ok else "inconclusive",
             "bound": rho if ok else math.inf, "margins": margins, "cert": cert, "tau0": tau0}
@@ -335,6 +356,89 @@ def bound_lure(N: int = 5, point: OperatingPoint | None = None, *,
     return _checked_modes("lure", N, point, params, executor, fractions)
 
 
+def bound_slope(N: int = 5, point: OperatingPoint | None = None, *,
+                params: NormalizedParameters | None = None, executor: Executor | None = None,
+                fractions: tuple[float, ...] = TAU0_FRACTIONS) -> MethodResult:
+    """Method ``"slope"``: ``"shifted"`` plus a Zames-Falb filter on the friction's slope.
+
+    Parameters
+    ----------
+    N, point, params, executor, fractions
+        As :func:`bound_shifted`.
+
+    Returns
+    -------
+    MethodResult
+        The best verified ``tau0``; the certificate is a
+        :class:`drilltutor.sharp.SlopeCertificate`.
+    """
+    return _checked_modes("slope", N, point, params, executor, fractions)
+
+
+def _nested_job(job: tuple) -> dict[str, Any]:
+    """Step 2 of ``"nested"`` at one rate factor (top level: picklable for process pools)."""
+    from ..practical import build_practical
+
+    params, point, N, tau2, first, opts = job
+    pm = build_practical(params, point.kp, point.ki, N, point.omega0)
+    status, cert = solve_nested(pm, first, tau2, opts)
+    if cert is None:
+        verdict = "infeasible" if status == "infeasible" else "inconclusive"
+        return {"status": status, "verdict": verdict, "bound": math.inf, "margins": {},
+                "cert": None, "tau0": tau2}
+    margins = verify_nested(pm, cert, opts)
+    rho = radius_nested(pm, cert)["rho"]
+    ok = status == "optimal" and all(v > 0 for v in margins.values()) and math.isfinite(rho)
+    return {"status": status, "verdict": "feasible" if ok else "inconclusive",
+            "bound": rho if ok else math.inf, "margins": margins, "cert": cert, "tau0": tau2}
+
+
+def bound_nested(N: int = 5, point: OperatingPoint | None = None, *,
+                 params: NormalizedParameters | None = None, executor: Executor | None = None,
+                 fractions: tuple[float, ...] = TAU0_FRACTIONS,
+                 options: NestedOptions | None = None) -> MethodResult:
+    """Method ``"nested"``: a faster-decaying second functional inside ``"shifted"``'s set.
+
+    Parameters
+    ----------
+    N, point, params, executor, fractions
+        As :func:`bound_shifted` (``fractions`` are those of step 1).
+    options
+        :class:`drilltutor.sharp.NestedOptions` (the step-2 rates; default the class's).
+
+    Returns
+    -------
+    MethodResult
+        ``tau0`` is the step-2 rate; the certificate is a
+        :class:`drilltutor.sharp.NestedCertificate`; when step 1 fails, its result; when
+        step 2 fails or is not tighter, step 1's (verified) result and certificate.
+    """
+    from ..parallel import map_jobs
+    from ..parameters import mu_max, normalize
+
+    N, point = _check(N, point, params)
+    t = time.perf_counter()
+    first = _modes("shifted", N, point, params, executor, _fractions(fractions))
+    if first.verdict != "feasible":
+        return MethodResult("nested", math.inf, first.verdict, first.margins, first.tau0,
+                            time.perf_counter() - t, N, point, "step 1: " + first.status)
+    opts = NestedOptions() if options is None else options
+    tau_max = 2.0 * mu_max(normalize() if params is None else params, point.kp)
+    jobs = [(params, point, N, f * tau_max, first.certificate, opts)
+            for f in opts.rate_factors]
+    res = map_jobs(_nested_job, jobs, executor=executor, progress=False)
+    feas = [r for r in res if r["verdict"] == "feasible"]
+    best = min(feas, key=lambda r: r["bound"]) if feas else None
+    if best is None or best["bound"] >= first.bound_H:
+        # step 1 alone is a verified bound too: report it when step 2 does not improve it
+        return replace(first, method="nested", seconds=time.perf_counter() - t,
+                       status="step 2 not verified or not tighter; step 1 bound")
+    return MethodResult(method="nested", bound_H=best["bound"], verdict="feasible",
+                        margins=best["margins"], tau0=best["tau0"],
+                        seconds=time.perf_counter() - t, N=N, point=point,
+                        status=best["status"], certificate=best["cert"])
+
+
 def _fractions(fractions) -> tuple[float, ...]:
     out = tuple(validate.in_range("fractions", f, 0.0, 1.0, lo_open=True, hi_open=True)
                 for f in fractions)
@@ -346,7 +450,8 @@ def _fractions(fractions) -> tuple[float, ...]:
 
 
 _RUNNERS = {"stick": bound_stick, "piecewise": bound_piecewise, "modes": bound_modes,
-            "shifted": bound_shifted, "lure": bound_lure}
+            "shifted": bound_shifted, "lure": bound_lure, "slope": bound_slope,
+            "nested": bound_nested}
 
 
 def run_method(method: str, N: int = 5, point: OperatingPoint | None = None, *,
@@ -373,11 +478,30 @@ def run_method(method: str, N: int = 5, point: OperatingPoint | None = None, *,
 
 
 #: Methods tried by :func:`best_bound` (fast ones; ``"piecewise"`` never beat ``"stick"``
-#: on the paper's data and takes ~35 s at N = 5, ``"lure"`` never beat ``"shifted"``).
-BEST_METHODS: tuple[str, ...] = ("stick", "shifted")
+#: on the paper's data and takes ~35 s at N = 5, ``"lure"`` never beat ``"shifted"``, and
+#: ``"slope"`` is within 0.02% of ``"shifted"`` at N = 3, 5, 7 for about twice the time;
+#: ``"nested"`` starts from ``"shifted"`` and falls back to it when its step 2 fails, so
+#: ``"shifted"`` itself is not run twice).
+BEST_METHODS: tuple[str, ...] = ("stick", "nested")
 
 #: The single ``tau0`` fraction :func:`best_bound` gives the mode methods (time budget).
 BEST_FRACTIONS: tuple[float, ...] = (0.98,)
+
+
+#: The single step-2 rate (times ``2 mu_max``) :func:`best_bound` gives ``"nested"``: the
+#: best of (8, 11, 15) at N = 5, 7 on the paper's data, one solve instead of three.
+BEST_NESTED = NestedOptions(rate_factors=(11.0,))
+
+
+def _best_run(method: str, N: int, point: OperatingPoint, params, executor) -> MethodResult:
+    """One method of :func:`best_bound` with its reduced (time-budget) settings."""
+    if method == "stick":
+        return _practical(method, N, point, params, quick=True)
+    if method == "nested":
+        return bound_nested(N, point, params=params, executor=executor,
+                            fractions=BEST_FRACTIONS, options=BEST_NESTED)
+    return run_method(method, N, point, params=params, executor=executor,
+                      fractions=BEST_FRACTIONS)
 
 
 def best_bound(N: int, point: OperatingPoint | None = None, *,
@@ -403,9 +527,7 @@ def best_bound(N: int, point: OperatingPoint | None = None, *,
     """
     N, point = _check(N, point, params)
     t = time.perf_counter()
-    tried = tuple(_practical(m, N, point, params, quick=True) if m == "stick" else
-                  run_method(m, N, point, params=params, executor=executor,
-                             fractions=BEST_FRACTIONS) for m in BEST_METHODS)
+    tried = tuple(_best_run(m, N, point, params, executor) for m in BEST_METHODS)
     feas = [r for r in tried if r.verdict == "feasible"]
     if feas:
         win = min(feas, key=lambda r: r.bound_H)

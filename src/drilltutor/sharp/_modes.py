@@ -61,27 +61,37 @@ level set instead of the paper's fixed ``V_max``); ``rho^2`` is minimised direct
 
 Verification.  The numbers are re-verified with numpy: every region matrix's largest
 eigenvalue, ``Gamma_0, Gamma_1, Q, S``; the radius is recomputed from the numeric
-certificate as ``rho^2 = max_q (V_max - 2 lambda Phi_s + q^T (M - eps E)^{-1} q) / eps`` with
-``eps`` the largest value for which ``M - eps E`` and ``S - eps I / 2`` are positive definite
-(times ``1 - 1e-6``).
+certificate as ``rho^2 = max_q (V_max - 2 lambda Phi_s + q^T (M - eps E)^{-1} q) / eps``
+minimised over the admissible ``eps`` (``M - eps E`` positive definite, ``S >= eps I / 2``;
+:func:`best_eps`).  Taking ``eps`` at its supremum instead inflates the radius by ~5%
+(``M - eps E`` nearly singular).
 
 Why the bound stops near 8x the simulated cycle (paper's point, N = 5)
 ----------------------------------------------------------------------
 Evaluated on the simulator's states, the certified ``V`` stays below ``0.02-0.03 V_max`` on
-the cycle: the ellipsoid's shape is not the loss (``sqrt(max_cycle V / eps)`` is about 24,
+the cycle: the ellipsoid's shape is not the loss (``sqrt(max_cycle V / eps)`` is about 26,
 close to the cycle's 19.1); the level ``V_max`` is.  For a quadratic-in-``xi_bar`` bound
 the S-procedure with the single constraint ``V >= V_max`` is lossless, so the multiplier
 ``tau0`` is what any such certificate can use; far from the equilibrium it must not exceed
 the decay rate of the linear loop (``tau0 < 2 mu_max = 0.0155``, the top-boundary
 reflection limit of the paper's Eq. (23)), so inside the level set ``V`` may only grow at
 ``tau0 (V_max - V)``.  On the simulated cycle itself the shifted certificate has
-``max dV/dt = 0.0146 V_max`` per second against ``tau0 (V_max - V) = 0.0147 V_max``: the
-certificate is tight *on the true trajectory*, and ``V_max`` is pinned by
-``max_cycle V' / tau0``.  Splitting the friction law over speed intervals
-(``"piecewise"``), separate ``tau0`` per mode, larger ``N``, the sign and tangent facts and
-the Lur'e potential (whose derivative vanishes while stuck) do not change that balance;
-the shifted centre gains ~10%.  A functional that is not quadratic in ``xi_bar`` across
-the stick/slip switch (piecewise quadratic per mode, continuous on ``theta = 0``) is the next step.
+``max dV/dt = 0.97 tau0 V_max`` and ``dV/dt + tau0 (V - V_max) <= -0.02 tau0 V_max``: the
+certificate is nearly tight *on the true trajectory*, and ``V_max`` is pinned by
+``max_cycle V' / tau0``.  The level set is longest (semi-axis ~156) along ``z1~`` and the
+mean string speed ``X_0`` together: the slowest, weakly damped mode of the linear loop.
+
+:func:`drilltutor.sharp.necessary_radius` makes this quantitative: requiring only the
+integrated dissipation inequality on the simulated states (from rest, perturbed and from
+three times the paper's large energy) and the ball condition, *no* functional of this
+family reaches below ``rho = 116`` at ``N = 5`` (6.1 times the cycle), whatever friction
+facts or multipliers are used to prove it; the certified 152 is 1.31 times that.
+Splitting the friction law over speed intervals (``"piecewise"``), separate ``tau0`` per
+mode, larger ``N``, the sign and tangent facts, the Lur'e potential (whose derivative
+vanishes while stuck) and the slope restriction through Zames-Falb filters
+(:mod:`drilltutor.sharp._slope`) do not change that balance; the shifted centre gains ~10%.
+Lifting the cap on ``tau0`` does: a second functional that only has to decrease inside the
+first certified level set (:mod:`drilltutor.sharp._nested`) certifies 126 at N = 5.
 """
 
 from __future__ import annotations
@@ -101,7 +111,7 @@ if TYPE_CHECKING:  # drilltutor.practical imports cvxpy: load it on first use on
     from ..practical import PracticalMatrices
 
 __all__ = ["ModeOptions", "ModeCertificate", "mode_regions", "solve_modes", "verify_modes",
-           "potential", "radius_from_certificate"]
+           "potential", "radius_from_certificate", "best_eps"]
 
 
 @dataclass(frozen=True)
@@ -481,17 +491,60 @@ def radius_from_certificate(pm: PracticalMatrices, cert: ModeCertificate) -> dic
     M = cert.P + S_N(pm.m, cert.S1, cert.S2)
     M = 0.5 * (M + M.T)
     d = 1.0 / np.sqrt(_eps_weights(pm))
-    eps = min(float(np.linalg.eigvalsh(d[:, None] * M * d[None, :])[0]),
-              2.0 * cert.S1, 2.0 * cert.S2) * (1.0 - 1e-6)
-    if not eps > 0:
-        return {"eps": eps, "rho": math.inf}
-    A = M - eps * np.diag(_eps_weights(pm))
+    eps_max = min(float(np.linalg.eigvalsh(d[:, None] * M * d[None, :])[0]),
+                  2.0 * cert.S1, 2.0 * cert.S2)
+    if not eps_max > 0:
+        return {"eps": eps_max, "rho": math.inf}
     lure = cert.lure if cert.lure > 0 else None
-    worst = -math.inf
-    for q in _shift_vectors(pm, cert.p, lure, k["f_lo"]):
-        worst = max(worst, float(q.ravel() @ np.linalg.solve(A, q.ravel())))
-    rho2 = (cert.v_max - 2.0 * cert.lure * k["phi_s"] + worst) / eps
-    return {"eps": eps, "rho": math.sqrt(rho2) if rho2 > 0 else math.inf}
+    qs = [q.ravel() for q in _shift_vectors(pm, cert.p, lure, k["f_lo"])]
+    W = np.diag(_eps_weights(pm))
+
+    def rho2(eps: float) -> float:
+        A = M - eps * W
+        worst = max(float(q @ np.linalg.solve(A, q)) for q in qs)
+        return (cert.v_max - 2.0 * cert.lure * k["phi_s"] + worst) / eps
+
+    eps, r2 = best_eps(rho2, eps_max)
+    return {"eps": eps, "rho": math.sqrt(r2) if r2 > 0 else math.inf}
+
+
+def best_eps(rho2, eps_max: float) -> tuple[float, float]:
+    """Minimise ``rho^2(eps)`` over ``0 < eps < eps_max`` (every such ``eps`` is valid).
+
+    Any ``eps`` for which ``M - eps E`` is positive definite and ``S >= eps I / 2`` gives a
+    ball; at ``eps -> eps_max`` the matrix ``M - eps E`` becomes singular and
+    ``q^T (M - eps E)^{-1} q`` blows up, so the best ``eps`` sits strictly inside (about
+    ``0.999 eps_max`` on the paper's data, 5% smaller radius than ``eps_max (1 - 1e-6)``).
+    A log-spaced grid in ``1 - eps / eps_max`` and a bounded Brent refinement; the
+    returned radius is the value of ``rho2`` at the returned ``eps`` (no extrapolation).
+
+    Parameters
+    ----------
+    rho2
+        Callable ``eps -> rho^2`` (finite for ``0 < eps < eps_max``).
+    eps_max
+        The supremum of the admissible ``eps``.
+
+    Returns
+    -------
+    tuple of float
+        ``(eps, rho2(eps))``.
+    """
+    from scipy.optimize import minimize_scalar
+
+    gaps = np.concatenate([np.logspace(-9, -1, 33), np.linspace(0.15, 0.95, 17)])
+    grid = eps_max * (1.0 - gaps)
+    vals = np.array([rho2(float(e)) for e in grid])
+    vals = np.where(np.isfinite(vals), vals, np.inf)
+    i = int(np.argmin(vals))
+    lo, hi = grid[min(i + 1, grid.size - 1)], grid[max(i - 1, 0)]
+    best_e, best_v = float(grid[i]), float(vals[i])
+    if hi > lo:
+        res = minimize_scalar(rho2, bounds=(float(lo), float(hi)), method="bounded",
+                              options={"xatol": 1e-12 * eps_max})
+        if np.isfinite(res.fun) and res.fun < best_v:
+            best_e, best_v = float(res.x), float(rho2(float(res.x)))
+    return best_e, best_v
 
 
 def verify_modes(pm: PracticalMatrices, cert: ModeCertificate,
