@@ -200,6 +200,10 @@ AUDIT_JS = r"""
     width: i.getBoundingClientRect().width, natural: i.naturalWidth,
     inFigure: i.closest("figure") !== null}));
   const bodyPx = parseFloat(getComputedStyle(col.querySelector("p") || col).fontSize);
+  // text drawn by Plotly in the kernel-free figures (ticks, titles, legends)
+  const kfText = Array.from(col.querySelectorAll(".dt-kernelfree svg text"))
+    .filter(t => t.textContent.trim() && t.getBoundingClientRect().width > 0)
+    .map(t => [parseFloat(getComputedStyle(t).fontSize), t.textContent.trim().slice(0, 30)]);
   const count = s => col.querySelectorAll(s).length;
   const boxes = Array.from(col.querySelectorAll("div.proof.admonition"))
     .filter(d => d.className.trim() !== "proof admonition").length;
@@ -215,7 +219,7 @@ AUDIT_JS = r"""
       return {tag: e.tagName.toLowerCase() + "." + (e.className || ""), kf, off};
     });
   return {
-    text, pipes, wide, scrolled, pageWide, images, controls, bodyPx,
+    text, pipes, wide, scrolled, pageWide, images, controls, bodyPx, kfText,
     liveNote: count(".dt-live-note"),
     equations: count("span.eqno"),
     figures: count("figure figcaption, div.figure p.caption, .dt-kf-caption"),
@@ -385,6 +389,9 @@ def test_page_reads_well(site, browser, doc, size):
         if BAD_ALT.search(img["alt"]) or len(img["alt"]) < 8:
             problems.append(f"image without meaningful alt text: {img['src']} alt={img['alt']!r}")
     problems += _figure_text_problems(doc, audit["images"], audit["bodyPx"])
+    small = [t for t in audit["kfText"] if t[0] < audit["bodyPx"] - 0.25]
+    if small:
+        problems.append(f"kernel-free figure text below the body size: {small[:3]}")
 
     src = _source_counts(doc)
     for key in ("equations", "theorems", "exercises", "figures"):

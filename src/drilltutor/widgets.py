@@ -39,7 +39,7 @@ __all__ = [
 
 #: The one-line note under every live-only widget.
 LIVE_NOTE = "Controls run live in Jupyter; this page shows the figure at the default values."
-_FONT = {"size": 14}
+_FONT = {"size": 16}  # the body text size of the book: read at 1280 and 390 px alike
 _LEGEND_BELOW = {"orientation": "h", "x": 0.0, "xanchor": "left", "y": -0.22,
                  "yanchor": "top"}
 

@@ -282,7 +282,7 @@ _SCRIPT = r"""
     var frame = spec.frames[key()];
     if (!frame) { return; }
     var layout = JSON.parse(JSON.stringify(spec.layout));
-    layout.title = {text: frame.title, font: {size: 15}};
+    layout.title = {text: frame.title, font: {size: 17}};
     var t0 = performance.now();
     window.Plotly.react(plot, traces(frame), layout,
                         {responsive: true, displaylogo: false, displayModeBar: false});

@@ -348,7 +348,7 @@ def profile_animation_html(
          "mode": "lines", "name": "Ω<sub>0</sub>", "line": {"color": "black", "dash": "dot"}},
     ]
     layout = {
-        "font": {"size": 14}, "height": 420, "showlegend": True, "template": None,
+        "font": {"size": 16}, "height": 420, "showlegend": True, "template": None,
         "plot_bgcolor": "white", "margin": {"l": 70, "r": 20, "t": 50, "b": 100},
         "xaxis": {"title": {"text": "position x (0: rotary table, 1: bit)"},
                   "range": [0, 1]},

@@ -158,7 +158,8 @@ def lyapunov_along(pm, cert, point: OperatingPoint, *, ic: str = "large",
     pm
         The :class:`drilltutor.practical.PracticalMatrices` the certificate was solved for.
     cert
-        The mode certificate.
+        The mode certificate; of a nested certificate (``.first``, ``.second``) the second
+        step is evaluated, whose decrease is claimed only inside the first level set.
     point
         Its operating point.
     ic
@@ -174,6 +175,7 @@ def lyapunov_along(pm, cert, point: OperatingPoint, *, ic: str = "large",
 
     from ._modes import potential
 
+    cert = getattr(cert, "second", cert)
     r = _simulate(point, ic, t_end=t_end, params=params, profile_every=profile_every)
     x, tp, d, Z = _projections(r, pm.m.N)
     w1 = cert.S1 + x * cert.R1
