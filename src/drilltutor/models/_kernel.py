@@ -12,7 +12,9 @@ from __future__ import annotations
 import functools
 import hashlib
 import inspect
+import os
 import sys
+import threading
 import types
 from pathlib import Path
 
@@ -24,7 +26,7 @@ from ._bit import MAX_EVENTS_PER_STEP, _event_step, slip_slope
 from ._problem import Problem, Records, State
 from ._result import DIVERGENCE_BOUND
 
-__all__ = ["available", "KernelStepper"]
+__all__ = ["available", "threads", "KernelStepper"]
 
 EVENT_CAPACITY = 4 * MAX_EVENTS_PER_STEP
 
@@ -39,104 +41,121 @@ def available() -> bool:
     return True
 
 
-def _run_members(U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf, wflat,
-                c, ints, R, Rt, ev_t, ev_k, ev_n):  # fmt: skip
-    """Advance each live member from ``kdone[i]`` to step ``ints[0]`` (or until its event
-    buffer is nearly full).  ``cst[:, i] = (m_r1 x3, m_r3 x3, kcon x3, Omega0, T0, zinf1,
-    zinf2)``; ``M = (dt, a, kap)``; ``ints = (k1, n_steps, every, nsub, linear)``."""
-    B, n1 = U.shape[0], U.shape[2]
+def _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf, wflat,
+                c, ints, R, ev_t, ev_k, ev_n):  # fmt: skip
+    """Advance member ``i`` from ``kdone[i]`` to step ``ints[0]`` (or until its event buffer
+    is nearly full).  ``cst[:, i] = (m_r1 x3, m_r3 x3, kcon x3, Omega0, T0, zinf1, zinf2)``;
+    ``M = (dt, a, kap)``; ``ints = (k1, n_steps, every, nsub, linear)``.  Touches only row
+    ``i`` of the arrays it writes, so members may run on different threads."""
+    n1 = U.shape[2]
     n = n1 - 1
     A1c, a2cb, a2, T_sb, mu_cb, dmu, gb, bound, Kd = c
     dt, a, kap = M[0], M[1], M[2]
     k1, n_steps, every, nsub, linear = ints[0], ints[1], ints[2], ints[3], ints[4]
     hdt, a2x, hs = 0.5 * dt, 2.0 * a, dt / nsub
     room = ev_t.shape[1] - MAX_EVENTS_PER_STEP - 1
-    s = np.empty(n1)
-    for i in range(B):
-        if not alive[i]:
-            continue
-        u = U[i].copy()
-        v = np.empty_like(u)
-        z1f, z2f, sf, mf, Ff = z1[i], z2[i], slope[i], mode[i], F[i]
-        omf, T0f = cst[9, i], cst[10, i]
-        k = kdone[i]
-        while k < k1 and ev_n[i] <= room:
-            k += 1
-            for j in range(n1):
-                s[j] = (u[0, j] + u[1, j]) * a
-            for j in range(n):
-                v[0, j] = u[0, j + 1] - s[j + 1]
-                v[1, j + 1] = u[1, j] - s[j]
-            for j in range(1, n):
-                S = (v[0, j] + v[1, j]) * kap
-                v[0, j] -= S
-                v[1, j] -= S
-            r1 = v[0, 0]
-            r3 = z2f + 0.5 * hdt * (u[0, 0] + u[1, 0]) - dt * omf
-            v[0, 0] = cst[0, i] * r1 + cst[3, i] * r3 + cst[6, i]
-            v[1, 0] = cst[1, i] * r1 + cst[4, i] * r3 + cst[7, i]
-            z2f = cst[2, i] * r1 + cst[5, i] * r3 + cst[8, i]
-            w0, q = u[1, n], v[1, n]
-            zpred = z1f + dt * sf
-            w1 = q - a2x * zpred
-            if linear:
-                ln = A1c * (w1 - zpred) - a2cb * zpred - a2 * T0f
-                z1f = z1f + hdt * (sf + ln)
-                wf = q - a2x * z1f
-                sf = A1c * (wf - z1f) - a2cb * z1f - a2 * T0f
-                Ff = T0f
+    s = np.empty(n1)  # scratch of this member (a thread of its own in the parallel run)
+    u = U[i].copy()
+    v = np.empty_like(u)
+    z1f, z2f, sf, mf, Ff = z1[i], z2[i], slope[i], mode[i], F[i]
+    omf, T0f = cst[9, i], cst[10, i]
+    k = kdone[i]
+    while k < k1 and ev_n[i] <= room:
+        k += 1
+        for j in range(n1):
+            s[j] = (u[0, j] + u[1, j]) * a
+        for j in range(n):
+            v[0, j] = u[0, j + 1] - s[j + 1]
+            v[1, j + 1] = u[1, j] - s[j]
+        for j in range(1, n):
+            S = (v[0, j] + v[1, j]) * kap
+            v[0, j] -= S
+            v[1, j] -= S
+        r1 = v[0, 0]
+        r3 = z2f + 0.5 * hdt * (u[0, 0] + u[1, 0]) - dt * omf
+        v[0, 0] = cst[0, i] * r1 + cst[3, i] * r3 + cst[6, i]
+        v[1, 0] = cst[1, i] * r1 + cst[4, i] * r3 + cst[7, i]
+        z2f = cst[2, i] * r1 + cst[5, i] * r3 + cst[8, i]
+        w0, q = u[1, n], v[1, n]
+        zpred = z1f + dt * sf
+        w1 = q - a2x * zpred
+        if linear:
+            ln = A1c * (w1 - zpred) - a2cb * zpred - a2 * T0f
+            z1f = z1f + hdt * (sf + ln)
+            wf = q - a2x * z1f
+            sf = A1c * (wf - z1f) - a2cb * z1f - a2 * T0f
+            Ff = T0f
+        else:
+            if mf == 0 and abs(Kd * w1) <= bound:
+                Ff = Kd * w1
+            elif mf == 0:
+                z1f, mf, Ff, sf = _event_step(
+                    0.0, 0, w0, w1, dt, nsub, c, (k - 1) * dt, ev_t, ev_k, ev_n, i
+                )
             else:
-                if mf == 0 and abs(Kd * w1) <= bound:
-                    Ff = Kd * w1
-                elif mf == 0:
-                    z1f, mf, Ff, sf = _event_step(
-                        0.0, 0, w0, w1, dt, nsub, c, (k - 1) * dt, ev_t, ev_k, ev_n, i
-                    )
+                zc, fa = z1f, sf
+                for isub in range(nsub):
+                    if isub:
+                        fa = slip_slope(zc, w0 + (w1 - w0) * (isub / nsub), mf, c)
+                    zp = zc + hs * fa
+                    fp = slip_slope(zp, w0 + (w1 - w0) * ((isub + 1) / nsub), mf, c)
+                    zc = zc + 0.5 * hs * (fa + fp)
+                if mf * zc > 0:
+                    z1f = zc
+                    Ff = mf * slip_magnitude(zc, mf, T_sb, mu_cb, dmu, gb)
+                    sf = A1c * (w1 - zc) - a2cb * zc - a2 * Ff
                 else:
-                    zc, fa = z1f, sf
-                    for isub in range(nsub):
-                        if isub:
-                            fa = slip_slope(zc, w0 + (w1 - w0) * (isub / nsub), mf, c)
-                        zp = zc + hs * fa
-                        fp = slip_slope(zp, w0 + (w1 - w0) * ((isub + 1) / nsub), mf, c)
-                        zc = zc + 0.5 * hs * (fa + fp)
-                    if mf * zc > 0:
-                        z1f = zc
-                        Ff = mf * slip_magnitude(zc, mf, T_sb, mu_cb, dmu, gb)
-                        sf = A1c * (w1 - zc) - a2cb * zc - a2 * Ff
-                    else:
-                        z1f, mf, Ff, sf = _event_step(
-                            z1f, mf, w0, w1, dt, nsub, c, (k - 1) * dt, ev_t, ev_k, ev_n, i
-                        )
-                wf = q - a2x * z1f
-            v[1, n] = wf
-            v[0, n] = 2.0 * z1f - wf
-            u, v = v, u
-            ok = abs(z1f) <= DIVERGENCE_BOUND and abs(z2f) <= DIVERGENCE_BOUND
-            if not ok:
-                alive[i] = False
-                div_t[i] = k * dt
-            j = -1
-            if k % every == 0:
-                j = k // every
-            elif k == n_steps:
-                j = n_steps // every + 1
-            if j >= 0 and ok:
-                e = (z1f - cst[11, i]) ** 2 + (z2f - cst[12, i]) ** 2
-                acc = field_energy(u, Uinf[i], wflat)
-                R[i, 0, j] = z1f
-                R[i, 1, j] = z2f
-                R[i, 2, j] = 0.5 * (u[0, 0] + u[1, 0])
-                R[i, 3, j] = acc + e
-                R[i, 4, j] = Ff
-                R[i, 5, j] = 1.0 if (mf == 0 and not linear) else 0.0
-                Rt[j] = k * dt
-            elif j >= 0:
-                Rt[j] = k * dt
-            if not ok:
-                break
-        U[i] = u
-        z1[i], z2[i], slope[i], mode[i], F[i], kdone[i] = z1f, z2f, sf, mf, Ff, k
+                    z1f, mf, Ff, sf = _event_step(
+                        z1f, mf, w0, w1, dt, nsub, c, (k - 1) * dt, ev_t, ev_k, ev_n, i
+                    )
+            wf = q - a2x * z1f
+        v[1, n] = wf
+        v[0, n] = 2.0 * z1f - wf
+        u, v = v, u
+        if not (abs(z1f) <= DIVERGENCE_BOUND and abs(z2f) <= DIVERGENCE_BOUND):
+            alive[i] = False  # (NaN compares False: a NaN member stops here too)
+            div_t[i] = k * dt
+            break
+        j = -1
+        if k % every == 0:
+            j = k // every
+        elif k == n_steps:
+            j = n_steps // every + 1
+        if j >= 0:
+            e = (z1f - cst[11, i]) ** 2 + (z2f - cst[12, i]) ** 2
+            acc = field_energy(u, Uinf[i], wflat)
+            R[i, 0, j] = z1f
+            R[i, 1, j] = z2f
+            R[i, 2, j] = 0.5 * (u[0, 0] + u[1, 0])
+            R[i, 3, j] = acc + e
+            R[i, 4, j] = Ff
+            R[i, 5, j] = 1.0 if (mf == 0 and not linear) else 0.0
+    U[i] = u
+    z1[i], z2[i], slope[i], mode[i], F[i], kdone[i] = z1f, z2f, sf, mf, Ff, k
+
+
+# ``prange`` is numba's in the compiled parallel driver (see compiled); plain ``range``
+# here so that the module imports without numba
+prange = range
+
+
+def _run_serial(U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf, wflat,
+                c, ints, R, ev_t, ev_k, ev_n):  # fmt: skip
+    """Every live member advanced by :func:`_run_member`, one after the other."""
+    for i in range(U.shape[0]):
+        if alive[i]:
+            _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf,
+                        wflat, c, ints, R, ev_t, ev_k, ev_n)  # fmt: skip
+
+
+def _run_parallel(U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf, wflat,
+                  c, ints, R, ev_t, ev_k, ev_n):  # fmt: skip
+    """As :func:`_run_serial`, the members shared among numba's threads (each member is
+    stepped by the same compiled code on one thread: results are those of the serial run)."""
+    for i in prange(U.shape[0]):
+        if alive[i]:
+            _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf,
+                        wflat, c, ints, R, ev_t, ev_k, ev_n)  # fmt: skip
 
 
 def field_energy(u, uinf, wflat):
@@ -186,7 +205,8 @@ def _drop_stale_cache() -> None:
 
 @functools.cache
 def compiled():
-    """The compiled kernel (numba imported and the functions compiled on first call)."""
+    """The compiled kernels ``(serial, parallel)`` (numba imported and the functions
+    compiled, or loaded from the cache, on first call)."""
     import numba
 
     from .. import friction
@@ -207,26 +227,60 @@ def compiled():
     )
     # the energy sum may be reassociated (vectorised); the step itself is not
     energy = numba.njit(cache=True, fastmath={"reassoc", "nsz", "contract"})(field_energy)
-    return jit(
+    member = jit(
         _rebind(
-            _run_members,
+            _run_member,
             _event_step=ev,
             slip_slope=slope,
             slip_magnitude=mag,
             field_energy=energy,
         )
     )
+    serial = jit(_rebind(_run_serial, _run_member=member))
+    parallel = numba.njit(cache=True, parallel=True)(
+        _rebind(_run_parallel, _run_member=member, prange=numba.prange)
+    )
+    return serial, parallel
+
+
+def threads() -> int:
+    """Threads a parallel batch runs on: numba's current count (``NUMBA_NUM_THREADS``, the
+    machine's cores by default, or :func:`numba.set_num_threads`).
+
+    Returns
+    -------
+    int
+        The count (1 without numba).
+    """
+    if not available():  # pragma: no cover - numba is a dependency
+        return 1
+    import numba
+
+    return int(numba.get_num_threads())
+
+
+# Two hazards of numba's threading layers, both met by running the serial kernel instead
+# (same results): workqueue (the fallback layer) aborts the process when two Python threads
+# launch parallel kernels at once (a sweep on a ThreadPoolExecutor), hence one launch at a
+# time; GNU OpenMP (the omp layer) aborts a fork()ed child of a process that has used it
+# (a sweep on a fork process pool), hence parallel launches only in the process that made
+# the first one.
+_PARALLEL_LOCK = threading.Lock()
+_launch_pid: list[int] = []  # the process of the first parallel launch
 
 
 class KernelStepper:
-    """Advances a batch with the compiled kernel (members independently)."""
+    """Advances a batch with the compiled kernel (members independently; on numba's threads
+    when the batch has two members or more and more than one thread is allowed)."""
 
     def __init__(self, problem: Problem) -> None:
         from .filippov import top_solve
 
         ts = top_solve(problem)
         self.pb = problem
-        self.kernel = compiled()
+        self.serial, self.parallel = compiled()
+        # a single run stays serial: no thread launch for one member
+        self.use_parallel = problem.B >= 2 and threads() > 1
         self.cst = np.ascontiguousarray(
             np.vstack([ts.m_r1, ts.m_r3, ts.kcon, problem.om, problem.T0, problem.zinf.T])
         )
@@ -236,16 +290,37 @@ class KernelStepper:
         self.ev_k = np.zeros((problem.B, EVENT_CAPACITY), dtype=np.int64)
         self.ev_n = np.zeros(problem.B, dtype=np.int64)
 
+    def _kernel(self, *args) -> None:
+        if self.use_parallel and _PARALLEL_LOCK.acquire(blocking=False):
+            try:
+                if not _launch_pid:
+                    _launch_pid.append(os.getpid())
+                if _launch_pid[0] == os.getpid():
+                    self.parallel(*args)
+                    return
+            finally:
+                _PARALLEL_LOCK.release()
+        self.serial(*args)
+
+    def _record_times(self, rec: Records, k0: int, k: int) -> None:
+        """``Rt`` of the record steps in ``(k0, k]`` (written here, not by the threads)."""
+        pb, every = self.pb, rec.every
+        ks = np.arange((k0 // every + 1) * every, k + 1, every, dtype=np.int64)
+        rec.Rt[ks // every] = ks * pb.dt
+        if k == pb.n_steps and k0 < k and k % every:
+            rec.Rt[k // every + 1] = k * pb.dt
+
     def advance(self, state: State, k1: int, rec: Records) -> None:
         """Steps up to ``k1``; drains the event buffers between kernel calls (bounded)."""
         pb = self.pb
         ints = np.array([k1, pb.n_steps, rec.every, self.nsub, int(pb.model.linear)])
         c = pb.bit.as_tuple()
+        k0 = int(state.k.max())
         for _ in range(k1 + 2):
-            self.kernel(
+            self._kernel(
                 state.U, state.z1, state.z2, state.mode, state.F, state.slope, state.k,
                 state.alive, state.diverged_at, self.cst, self.M, pb.Uinf, pb.wflat,
-                c, ints, rec.R, rec.Rt, self.ev_t, self.ev_k, self.ev_n,
+                c, ints, rec.R, self.ev_t, self.ev_k, self.ev_n,
             )  # fmt: skip
             for i in np.nonzero(self.ev_n)[0]:
                 state.events[i].extend(
@@ -254,4 +329,5 @@ class KernelStepper:
             self.ev_n[:] = 0
             if not np.any(state.alive & (state.k < k1)):
                 break
+        self._record_times(rec, k0, int(state.k.max()))
         rec.n_rec = max(rec.n_rec, int(np.max(np.nonzero(np.isfinite(rec.Rt))[0])) + 1)
