@@ -208,18 +208,27 @@ def initial_state(problem: Problem, ics: list[InitialCondition]) -> State:
     )
 
 
-def record(problem: Problem, state: State, rec: Records, j: int, t: float, stuck) -> None:
-    """Write record ``j`` (time ``t``) for the whole batch (vectorised)."""
+def record(
+    problem: Problem, state: State, rec: Records, j: int, t: float, stuck, observed=None
+) -> None:
+    """Write record ``j`` (time ``t``) for the whole batch (vectorised).
+
+    ``observed`` is ``(phi_t0, field energy)`` of every member when the stepper holds the
+    field elsewhere than ``state.U`` (default: both computed from ``state.U``).
+    """
     B = problem.B
-    d = rec.scratch(B, problem.Uinf.size // B)
-    np.subtract(state.U.reshape(B, -1), problem.Uinf.reshape(B, -1), out=d)
-    np.multiply(d, d, out=d)
-    e = d @ problem.wflat
+    if observed is None:
+        d = rec.scratch(B, problem.Uinf.size // B)
+        np.subtract(state.U.reshape(B, -1), problem.Uinf.reshape(B, -1), out=d)
+        np.multiply(d, d, out=d)
+        phi_t0, e = 0.5 * (state.U[:, 0, 0] + state.U[:, 1, 0]), d @ problem.wflat
+    else:
+        phi_t0, e = observed
     e += (state.z1 - problem.zinf[:, 0]) ** 2 + (state.z2 - problem.zinf[:, 1]) ** 2
     col = rec.R[:, :, j]
     col[:, 0] = state.z1
     col[:, 1] = state.z2
-    col[:, 2] = 0.5 * (state.U[:, 0, 0] + state.U[:, 1, 0])
+    col[:, 2] = phi_t0
     col[:, 3] = e
     col[:, 4] = state.F
     if not state.alive.all():
@@ -241,16 +250,20 @@ def check_divergence(state: State, t: float) -> None:
         state.diverged_at[bad] = t
 
 
-def advance_steps(problem: Problem, state: State, k1: int, rec: Records, step, stuck) -> None:
+def advance_steps(
+    problem: Problem, state: State, k1: int, rec: Records, step, stuck, observe=None
+) -> None:
     """Steps ``state.k + 1 .. k1`` of a vectorised stepper: ``step(state, k)`` advances
-    every member, then the bound is checked and the step recorded (``stuck(state)``)."""
+    every member, then the bound is checked and the step recorded (``stuck(state)``;
+    ``observe()`` gives the ``observed`` argument of :func:`record`, if any)."""
     for k in range(int(state.k.min()) + 1, k1 + 1):
         step(state, k)
         t = k * problem.dt
         check_divergence(state, t)
         j = rec.slot(k, problem.n_steps)
         if j >= 0:
-            record(problem, state, rec, j, t, stuck(state))
+            obs = None if observe is None else observe()
+            record(problem, state, rec, j, t, stuck(state), obs)
         if not state.alive.any():
             break
     state.k[:] = k1

@@ -107,12 +107,23 @@ class FirstOrder(SchemeBase):
 
 
 class FirstOrderStepper:
-    """Explicit Euler + upwind, vectorised over the batch (buffers reused step to step)."""
+    """Explicit Euler + upwind, vectorised over the batch (buffers reused step to step).
+
+    The field is stepped in a layout of its own, ``W[r, j, i]`` (member last), and copied
+    back into ``state.U[i, r, j]`` at the end of :meth:`advance`: every operation of the
+    step is then one contiguous loop over ``members x nodes`` (on ``state.U``'s layout
+    numpy loops member by member over the nodes, several times slower at 80 cells).  The
+    arithmetic is the same, so the values are those of the step on ``state.U``.
+    """
 
     def __init__(self, scheme: FirstOrder, problem: Problem) -> None:
         self.scheme, self.pb = scheme, problem
-        self.V = np.empty_like(problem.Uinf)
-        self.s = np.empty_like(problem.Uinf[:, 0])
+        B, n1 = problem.B, problem.cells + 1
+        self.W = np.empty((2, n1, B))
+        self.V = np.empty_like(self.W)
+        self.s = np.empty((n1, B))
+        self.d = np.empty_like(self.W)
+        self.Winf = np.ascontiguousarray(problem.Uinf.transpose(1, 2, 0))
         p = problem.p
         self.nu = p.c * problem.dt * problem.cells  # CFL number
         self.g2 = 0.5 * p.gamma_t * problem.dt
@@ -126,34 +137,44 @@ class FirstOrderStepper:
         current ``z1``: the explicit friction of this step)."""
         pb, b = self.pb, self.pb.bit
         n, dt, nu = pb.cells, pb.dt, self.nu
-        U, V, s = state.U, self.V, self.s
-        c1, c2 = U[:, 0], U[:, 1]
+        W, V, s = self.W, self.V, self.s
+        c1, c2 = W[0], W[1]
         np.add(c1, c2, out=s)
         s *= self.g2
-        v1 = V[:, 0, :-1]  # c1 + nu (c1[j+1] - c1[j]) - s
-        np.subtract(c1[:, 1:], c1[:, :-1], out=v1)
+        v1 = V[0, :-1]  # c1 + nu (c1[j+1] - c1[j]) - s
+        np.subtract(c1[1:], c1[:-1], out=v1)
         v1 *= nu
-        v1 += c1[:, :-1]
-        v1 -= s[:, :-1]
-        v2 = V[:, 1, 1:]  # c2 - nu (c2[j] - c2[j-1]) - s
-        np.subtract(c2[:, 1:], c2[:, :-1], out=v2)
+        v1 += c1[:-1]
+        v1 -= s[:-1]
+        v2 = V[1, 1:]  # c2 - nu (c2[j] - c2[j-1]) - s
+        np.subtract(c2[1:], c2[:-1], out=v2)
         v2 *= nu
-        np.subtract(c2[:, 1:], v2, out=v2)
-        v2 -= s[:, 1:]
-        state.z2 = state.z2 + dt * (0.5 * (c1[:, 0] + c2[:, 0]) - pb.om)
+        np.subtract(c2[1:], v2, out=v2)
+        v2 -= s[1:]
+        state.z2 = state.z2 + dt * (0.5 * (c1[0] + c2[0]) - pb.om)
         one_m, one_p, kpom, c2x, ki = self.top
-        V[:, 1, 0] = (one_m * V[:, 0, 0] + c2x * (kpom - ki * state.z2)) / one_p
+        V[1, 0] = (one_m * V[0, 0] + c2x * (kpom - ki * state.z2)) / one_p
         z1 = state.z1
-        state.z1 = z1 + dt * (b.A1c * (c2[:, n] - z1) - b.a2cb * z1 - b.a2 * state.F)
+        state.z1 = z1 + dt * (b.A1c * (c2[n] - z1) - b.a2cb * z1 - b.a2 * state.F)
         state.F = self.scheme._friction(pb, state.z1)
-        V[:, 0, n] = 2.0 * state.z1 - V[:, 1, n]
-        state.U, self.V = V, U
+        V[0, n] = 2.0 * state.z1 - V[1, n]
+        self.W, self.V = V, W
+
+    def observe(self) -> tuple[NDArray, NDArray]:
+        """``phi_t(0)`` and the field part of the energy of every member (from ``W``)."""
+        W, d, pb = self.W, self.d, self.pb
+        np.subtract(W, self.Winf, out=d)
+        np.multiply(d, d, out=d)
+        return 0.5 * (W[0, 0] + W[1, 0]), pb.wflat @ d.reshape(-1, pb.B)
 
     def advance(self, state: State, k1: int, rec: Records) -> None:
         """Steps ``state.k + 1 .. k1``, recording and checking the bound."""
         pb = self.pb
+        self.W[...] = state.U.transpose(1, 2, 0)
         if pb.model.linear:
             none = np.zeros(pb.B, dtype=bool)
-            advance_steps(pb, state, k1, rec, self.step, lambda st: none)
+            advance_steps(pb, state, k1, rec, self.step, lambda st: none, self.observe)
         else:
-            advance_steps(pb, state, k1, rec, self.step, lambda st: np.abs(st.z1) <= self.kick)
+            stuck = lambda st: np.abs(st.z1) <= self.kick  # noqa: E731
+            advance_steps(pb, state, k1, rec, self.step, stuck, self.observe)
+        state.U[...] = self.W.transpose(2, 0, 1)
