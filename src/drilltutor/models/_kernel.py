@@ -29,6 +29,11 @@ from ._result import DIVERGENCE_BOUND
 __all__ = ["available", "threads", "KernelStepper"]
 
 EVENT_CAPACITY = 4 * MAX_EVENTS_PER_STEP
+#: Members a thread takes at a time in a parallel batch.  Members differ in cost (stick-slip
+#: events) and a thread may share its core with other processes: handing out one member at
+#: a time lets the other threads take up the slack (numba's default splits the batch into
+#: one equal block per thread up front).
+CHUNK = 1
 
 
 @functools.cache
@@ -296,11 +301,20 @@ class KernelStepper:
                 if not _launch_pid:
                     _launch_pid.append(os.getpid())
                 if _launch_pid[0] == os.getpid():
-                    self.parallel(*args)
+                    self._launch(*args)
                     return
             finally:
                 _PARALLEL_LOCK.release()
         self.serial(*args)
+
+    def _launch(self, *args) -> None:
+        import numba
+
+        before = numba.set_parallel_chunksize(CHUNK)  # numba's setting of this thread only
+        try:
+            self.parallel(*args)
+        finally:
+            numba.set_parallel_chunksize(before)
 
     def _record_times(self, rec: Records, k0: int, k: int) -> None:
         """``Rt`` of the record steps in ``(k0, k]`` (written here, not by the threads)."""
