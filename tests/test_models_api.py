@@ -64,32 +64,43 @@ def test_kernel_agrees_with_profiles_and_sparse_records():
     assert np.allclose(np.diff(a.t[:-1]), 7 * a.dt)
 
 
+@pytest.fixture
+def launches(monkeypatch):
+    """Counts the threaded kernel launches (the work of a call decides whether to launch)."""
+    from drilltutor.models import _kernel
+
+    calls: list[int] = []
+    launch = _kernel.KernelStepper._launch
+    monkeypatch.setattr(
+        _kernel.KernelStepper, "_launch", lambda self, *a: calls.append(1) or launch(self, *a)
+    )
+    return calls
+
+
 _FIELDS = ("t", "z1", "z2", "phi_t0", "energy", "friction", "stuck", "stick_intervals",
            "chi_profiles")  # fmt: skip
 
 
-def test_parallel_batch_equals_serial_kernel_member_by_member():
+def test_parallel_batch_equals_serial_kernel_member_by_member(launches):
     """The threaded batch is bitwise the serial kernel's, with members that stick-slip
     (events), slip only and diverge (an early exit), and records between profiles."""
     numba = pytest.importorskip("numba")
-    from drilltutor.models import _kernel
-    from drilltutor.models._problem import build_problem
-
     if numba.config.NUMBA_NUM_THREADS < 2:
         pytest.skip("one numba thread: no parallel batch")
-    pts = [OperatingPoint(omega0=om) for om in (2.0, 3.0, 5.0, 8.0, 12.0, 20.0)]
+    pts = [OperatingPoint(omega0=om) for om in (2.0, 3.0, 4.0, 5.0, 8.0, 12.0, 20.0)]
     pts.append(OperatingPoint(ki=-10.0))
-    save = SaveAt(every=3, profiles_every=400)
-    pb = build_problem(TorsionalModel(P), tuple(pts), 40, NUMBA.resolve_dt(P), 1.0)
-    assert _kernel.KernelStepper(pb).use_parallel
+    # the first stop is worth threads (8 x 1500 steps x 41 nodes), the second is not
+    save = SaveAt(every=3, profiles_every=1500)
     par = simulate(pts, scheme=NUMBA, t_end=30.0, save=save)
+    n_launches = len(launches)
+    assert n_launches >= 1
     before = numba.get_num_threads()
     numba.set_num_threads(1)
     try:
-        assert not _kernel.KernelStepper(pb).use_parallel
         ser = simulate(pts, scheme=NUMBA, t_end=30.0, save=save)
     finally:
         numba.set_num_threads(before)
+    assert len(launches) == n_launches  # one thread: the serial kernel only
     assert par[-1].diverged and sum(r.stick_intervals.shape[0] for r in par) >= 3
     for a, b in zip(par, ser, strict=True):
         for f in _FIELDS:
@@ -106,39 +117,38 @@ def test_parallel_batch_equals_serial_kernel_member_by_member():
         assert np.array_equal(a.stick_intervals, one.stick_intervals)
 
 
-def test_concurrent_batches_from_threads():
-    """Two Python threads running batches at once (one runs the serial kernel) get the
-    results of one at a time."""
+# six members of 60 s at 40 cells: enough work per kernel call for the threads
+_SIX = [OperatingPoint(omega0=om) for om in (3.0, 4.0, 5.0, 8.0, 12.0, 20.0)]
+
+
+def _six_z1() -> list:
+    return [r.z1 for r in simulate(_SIX, scheme=NUMBA, t_end=60.0)]
+
+
+def test_concurrent_batches_from_threads(launches):
+    """Python threads running batches at once (one at a time launches numba's threads, the
+    others run the serial kernel) get the results of one run at a time."""
     from concurrent.futures import ThreadPoolExecutor
 
-    pts = [OperatingPoint(omega0=om) for om in (3.0, 5.0, 12.0)]
-
-    def run(_):
-        return simulate(pts, scheme=NUMBA, t_end=20.0)
-
-    ref = run(0)
+    ref = _six_z1()
     with ThreadPoolExecutor(max_workers=2) as ex:
-        outs = list(ex.map(run, range(4)))
+        outs = list(ex.map(lambda _: _six_z1(), range(4)))
+    assert launches
     for out in outs:
-        for a, b in zip(ref, out, strict=True):
-            assert np.array_equal(a.z1, b.z1) and np.array_equal(a.energy, b.energy)
+        assert all(np.array_equal(a, b) for a, b in zip(ref, out, strict=True))
 
 
-def _small_batch_z1(t_end: float) -> list:
-    pts = [OperatingPoint(omega0=om) for om in (3.0, 5.0, 12.0)]
-    return [r.z1 for r in simulate(pts, scheme=NUMBA, t_end=t_end)]
-
-
-def test_batch_in_a_forked_child_of_a_threaded_process():
+def test_batch_in_a_forked_child_of_a_threaded_process(launches):
     """A fork process pool after a threaded batch (GNU OpenMP would abort the child)."""
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
     if "fork" not in multiprocessing.get_all_start_methods():
         pytest.skip("no fork on this platform")
-    ref = _small_batch_z1(5.0)
+    ref = _six_z1()
+    assert launches
     with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("fork")) as ex:
-        out = ex.submit(_small_batch_z1, 5.0).result(timeout=300)
+        out = ex.submit(_six_z1).result(timeout=300)
     assert all(np.array_equal(a, b) for a, b in zip(ref, out, strict=True))
 
 

@@ -5,6 +5,11 @@ so that numba compiles it (``cache=True``: compiled once per machine).  The bit'
 functions of :mod:`._bit` and the friction branch of :mod:`drilltutor.friction` are
 compiled from their own source, so the friction law stays written once.  numba is imported
 on first use only.
+
+One compiled member step, two drivers: a serial loop over the members (single runs, one
+thread) and a ``prange`` loop sharing them among numba's threads (``parallel=True``).  Each
+member touches only its own rows and scratch, so the threaded batch is bitwise the serial
+one.  Within a member the loops over the nodes are already vectorised (SIMD) by LLVM.
 """
 
 from __future__ import annotations
@@ -34,6 +39,9 @@ EVENT_CAPACITY = 4 * MAX_EVENTS_PER_STEP
 #: a time lets the other threads take up the slack (numba's default splits the batch into
 #: one equal block per thread up front).
 CHUNK = 1
+#: Least work (member-steps x nodes) of a kernel call worth a thread launch (tens of
+#: microseconds): about a millisecond of serial work.
+PARALLEL_MIN_WORK = 300_000
 
 
 @functools.cache
@@ -295,8 +303,10 @@ class KernelStepper:
         self.ev_k = np.zeros((problem.B, EVENT_CAPACITY), dtype=np.int64)
         self.ev_n = np.zeros(problem.B, dtype=np.int64)
 
-    def _kernel(self, *args) -> None:
-        if self.use_parallel and _PARALLEL_LOCK.acquire(blocking=False):
+    def _kernel(self, work: int, *args) -> None:
+        if self.use_parallel and work >= PARALLEL_MIN_WORK and _PARALLEL_LOCK.acquire(
+            blocking=False
+        ):
             try:
                 if not _launch_pid:
                     _launch_pid.append(os.getpid())
@@ -330,9 +340,10 @@ class KernelStepper:
         ints = np.array([k1, pb.n_steps, rec.every, self.nsub, int(pb.model.linear)])
         c = pb.bit.as_tuple()
         k0 = int(state.k.max())
+        work = (k1 - int(state.k.min())) * pb.B * (pb.cells + 1)
         for _ in range(k1 + 2):
             self._kernel(
-                state.U, state.z1, state.z2, state.mode, state.F, state.slope, state.k,
+                work, state.U, state.z1, state.z2, state.mode, state.F, state.slope, state.k,
                 state.alive, state.diverged_at, self.cst, self.M, pb.Uinf, pb.wflat,
                 c, ints, rec.R, self.ev_t, self.ev_k, self.ev_n,
             )  # fmt: skip
