@@ -66,9 +66,11 @@ def test_kernel_agrees_with_profiles_and_sparse_records():
 
 @pytest.fixture
 def launches(monkeypatch):
-    """Counts the threaded kernel launches (the work of a call decides whether to launch)."""
+    """Counts the threaded kernel launches; every kernel call of a batch launches threads
+    (however little its work)."""
     from drilltutor.models import _kernel
 
+    monkeypatch.setattr(_kernel, "PARALLEL_MIN_WORK", 0)
     calls: list[int] = []
     launch = _kernel.KernelStepper._launch
     monkeypatch.setattr(
@@ -89,8 +91,7 @@ def test_parallel_batch_equals_serial_kernel_member_by_member(launches):
         pytest.skip("one numba thread: no parallel batch")
     pts = [OperatingPoint(omega0=om) for om in (2.0, 3.0, 4.0, 5.0, 8.0, 12.0, 20.0)]
     pts.append(OperatingPoint(ki=-10.0))
-    # the first stop is worth threads (8 x 1500 steps x 41 nodes), the second is not
-    save = SaveAt(every=3, profiles_every=1500)
+    save = SaveAt(every=3, profiles_every=400)
     par = simulate(pts, scheme=NUMBA, t_end=30.0, save=save)
     n_launches = len(launches)
     assert n_launches >= 1
@@ -117,12 +118,11 @@ def test_parallel_batch_equals_serial_kernel_member_by_member(launches):
         assert np.array_equal(a.stick_intervals, one.stick_intervals)
 
 
-# six members of 60 s at 40 cells: enough work per kernel call for the threads
 _SIX = [OperatingPoint(omega0=om) for om in (3.0, 4.0, 5.0, 8.0, 12.0, 20.0)]
 
 
 def _six_z1() -> list:
-    return [r.z1 for r in simulate(_SIX, scheme=NUMBA, t_end=60.0)]
+    return [r.z1 for r in simulate(_SIX, scheme=NUMBA, t_end=20.0)]
 
 
 def test_concurrent_batches_from_threads(launches):

@@ -39,9 +39,11 @@ EVENT_CAPACITY = 4 * MAX_EVENTS_PER_STEP
 #: a time lets the other threads take up the slack (numba's default splits the batch into
 #: one equal block per thread up front).
 CHUNK = 1
-#: Least work (member-steps x nodes) of a kernel call worth a thread launch (tens of
-#: microseconds): about a millisecond of serial work.
-PARALLEL_MIN_WORK = 300_000
+#: Least work (member-steps x nodes) of a kernel call worth a thread launch, a few
+#: milliseconds of serial work: a launch costs tens of microseconds on idle cores and up to
+#: milliseconds on cores busy with other processes (a batch saving profiles every few steps
+#: would otherwise launch the threads hundreds of times for little work each).
+PARALLEL_MIN_WORK = 1_000_000
 
 
 @functools.cache
