@@ -122,8 +122,8 @@ class FirstOrderStepper:
         self.W = np.empty((2, n1, B))
         self.V = np.empty_like(self.W)
         self.s = np.empty((n1, B))
-        self.d = np.empty_like(self.W)
-        self.Winf = np.ascontiguousarray(problem.Uinf.transpose(1, 2, 0))
+        self.d = np.empty((B, 2 * n1))
+        self.Uinf_flat = problem.Uinf.reshape(B, -1)
         p = problem.p
         self.nu = p.c * problem.dt * problem.cells  # CFL number
         self.g2 = 0.5 * p.gamma_t * problem.dt
@@ -163,9 +163,11 @@ class FirstOrderStepper:
     def observe(self) -> tuple[NDArray, NDArray]:
         """``phi_t(0)`` and the field part of the energy of every member (from ``W``)."""
         W, d, pb = self.W, self.d, self.pb
-        np.subtract(W, self.Winf, out=d)
+        # on record's layout (member first): the same differences, squares and sum as there,
+        # so that the energy too is bitwise that of a step on ``state.U``
+        np.subtract(W.reshape(-1, pb.B).T, self.Uinf_flat, out=d)
         np.multiply(d, d, out=d)
-        return 0.5 * (W[0, 0] + W[1, 0]), pb.wflat @ d.reshape(-1, pb.B)
+        return 0.5 * (W[0, 0] + W[1, 0]), d @ pb.wflat
 
     def advance(self, state: State, k1: int, rec: Records) -> None:
         """Steps ``state.k + 1 .. k1``, recording and checking the bound."""
