@@ -331,8 +331,8 @@ class KernelStepper:
     def _record_times(self, rec: Records, k0: int, k: int) -> None:
         """``Rt`` of the record steps in ``(k0, k]`` (written here, not by the threads)."""
         pb, every = self.pb, rec.every
-        ks = np.arange((k0 // every + 1) * every, k + 1, every, dtype=np.int64)
-        rec.Rt[ks // every] = ks * pb.dt
+        j0, j1 = k0 // every + 1, k // every + 1  # the slots of the steps j * every
+        rec.Rt[j0:j1] = (np.arange(j0, j1, dtype=np.int64) * every) * pb.dt
         if k == pb.n_steps and k0 < k and k % every:
             rec.Rt[k // every + 1] = k * pb.dt
 
