@@ -9,10 +9,13 @@ beats single runs of the *same* engine by at most the number of threads (the ker
 over the nodes are already SIMD): that ratio is printed too, with a batch on one thread.
 
 The "before" column: the pre-rebuild engine for the single and batch rows and for the
-first-order scheme (``simulate_batch(..., scheme="paper")`` of the pre-rebuild package,
-measured on this machine class); the numpy reference as it was before the batch went
-parallel (its time must not grow).  Wall times are best of N; the CPU time is that of the
-best call (the machine is shared, and threads make CPU time exceed the wall time).
+first-order scheme (``simulate_batch(..., scheme="paper")`` of the pre-rebuild package:
+1.92 s measured on this machine class next to 2.43 s for the rebuilt scheme before its
+field went member-last); the numpy reference as it was before the batch went parallel
+(1.47 s, the time it must stay under).  Wall times are best of N; the CPU time is that of
+the best call (the machine is shared: with its cores busy a batch gains nothing from the
+threads and the wall time exceeds the CPU time; on idle cores threads make the CPU time
+exceed the wall time).
 The first call of a session loads (or, once per machine, compiles) the kernel; it is timed
 separately and excluded from the other rows.
 """
@@ -34,7 +37,7 @@ BEFORE = {  # s, see the module docstring
     "single400": 0.515,
     "batch": 1.283,
     "numpy": 1.47,
-    "first_order": 2.10,
+    "first_order": 1.92,
 }
 
 
