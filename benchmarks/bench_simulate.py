@@ -109,9 +109,9 @@ def _speed_rows(rows: list) -> None:
         )
     pts = [OperatingPoint(omega0=om) for om in np.linspace(2.0, 20.0, 64)]
     _batch_rows(rows, pts)
-    el_n, cpu_n, _ = _best(lambda: simulate(pts, t_end=100.0, scheme=Filippov(backend="numpy")), 2)
+    el_n, cpu_n, _ = _best(lambda: simulate(pts, t_end=100.0, scheme=Filippov(backend="numpy")), 3)
     rows.append(_row("batch of 64, numpy reference", el_n, cpu_n, "", BEFORE["numpy"]))
-    el_p, cpu_p, _ = _best(lambda: simulate(pts, t_end=100.0, scheme=FirstOrder()), 2)
+    el_p, cpu_p, _ = _best(lambda: simulate(pts, t_end=100.0, scheme=FirstOrder()), 3)
     rows.append(
         _row("batch of 64, first-order scheme", el_p, cpu_p, "", BEFORE["first_order"], "CFL 1/2")
     )
