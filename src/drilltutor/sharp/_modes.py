@@ -99,7 +99,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -155,7 +155,35 @@ class Region:
 
 
 @dataclass(frozen=True)
-class ModeCertificate:
+class FamilyFields:
+    """What every certificate of the mode family holds besides its weights of ``Z``.
+
+    Attributes
+    ----------
+    S1, S2, R1, R2 : float
+        The kernel ``W(x) = diag(S1 + x R1, S2 + (1 - x) R2)`` (``R1, R2 >= 0``).
+    Qs, taus, lams
+        Per friction mode: the boundary matrix, the S-procedure and the Finsler multipliers.
+    lure : float
+        The Lur'e weight ``lambda >= 0``.
+    tau0, v_max : float
+        The decay multiplier and the level ``V_max``.
+    """
+
+    S1: float
+    S2: float
+    R1: float
+    R2: float
+    Qs: tuple[NDArray[np.float64], ...]
+    taus: tuple[NDArray[np.float64], ...]
+    lams: tuple[NDArray[np.float64] | None, ...]
+    lure: float
+    tau0: float
+    v_max: float
+
+
+@dataclass(frozen=True)
+class ModeCertificate(FamilyFields):
     """Numeric decision variables of one solve.
 
     Attributes
@@ -176,16 +204,6 @@ class ModeCertificate:
 
     P: NDArray[np.float64]
     p: NDArray[np.float64]
-    S1: float
-    S2: float
-    R1: float
-    R2: float
-    Qs: tuple[NDArray[np.float64], ...]
-    taus: tuple[NDArray[np.float64], ...]
-    lams: tuple[NDArray[np.float64] | None, ...]
-    lure: float
-    tau0: float
-    v_max: float
 
 
 def _friction(pm: PracticalMatrices):
@@ -406,21 +424,35 @@ def _run(problem) -> str:
     return status
 
 
-def _certificate(v, tau0: float) -> ModeCertificate:
-    def val(x):
-        return np.asarray(x.value if hasattr(x, "value") else x, dtype=float)
+def value(x) -> NDArray[np.float64]:
+    """The solved value of a cvxpy expression (or a constant) as a float array."""
+    return np.asarray(x.value if hasattr(x, "value") else x, dtype=float)
 
-    P = val(v["P"])
-    return ModeCertificate(
-        P=0.5 * (P + P.T), p=val(v["p"]).reshape(-1, 1), S1=float(v["S1"].value),
-        S2=float(v["S2"].value), R1=max(float(v["R1"].value), 0.0),
-        R2=max(float(v["R2"].value), 0.0),
-        Qs=tuple(0.5 * (val(Q) + val(Q).T) for Q in v["Qs"]),
-        taus=tuple(np.maximum(val(t), 0.0) for t in v["taus"]),
-        lams=tuple(None if lam is None else val(lam) for lam in v["lams"]),
-        lure=0.0 if v["lure"] is None else max(float(v["lure"].value), 0.0),
-        tau0=float(tau0), v_max=float(v["v_max"].value),
+
+def symmetric_value(x) -> NDArray[np.float64]:
+    """The solved value of a symmetric matrix variable, symmetrised (solver rounding)."""
+    m = value(x)
+    return 0.5 * (m + m.T)
+
+
+def shared_fields(v: dict) -> dict[str, Any]:
+    """The solved fields every mode-family certificate shares: kernels, region multipliers,
+    Lur'e weight and level (nonnegative ones clipped at 0 against solver rounding)."""
+    return dict(
+        S1=float(v["S1"].value), S2=float(v["S2"].value),
+        R1=max(float(v["R1"].value), 0.0), R2=max(float(v["R2"].value), 0.0),
+        Qs=tuple(symmetric_value(Q) for Q in v["Qs"]),
+        taus=tuple(np.maximum(value(t), 0.0) for t in v["taus"]),
+        lams=tuple(None if lam is None else value(lam) for lam in v["lams"]),
+        lure=0.0 if v.get("lure") is None else max(float(v["lure"].value), 0.0),
+        v_max=float(v["v_max"].value),
     )
+
+
+def mode_certificate(v: dict, tau0: float) -> ModeCertificate:
+    """The :class:`ModeCertificate` of solved variables ``v`` at decay multiplier ``tau0``."""
+    return ModeCertificate(P=symmetric_value(v["P"]), p=value(v["p"]).reshape(-1, 1),
+                           tau0=float(tau0), **shared_fields(v))
 
 
 def solve_modes(pm: PracticalMatrices, tau0: float, opts: ModeOptions):
@@ -447,27 +479,54 @@ def solve_modes(pm: PracticalMatrices, tau0: float, opts: ModeOptions):
     tuple
         ``(status, certificate)``; verify it with :func:`verify_modes`.
     """
+    v, cons = _build(pm, tau0, opts)
+    return two_phase(v, cons, opts, key="P", make=lambda: mode_certificate(v, tau0),
+                     verify=lambda cert: verify_modes(pm, cert, opts))
+
+
+def two_phase(v: dict, cons: list, opts, *, key: str, make, verify,
+              ladder: tuple[float, ...] = (1.0, 5.0, 100.0)):
+    """The two SDPs every mode-family method solves (:func:`solve_modes`).
+
+    Parameters
+    ----------
+    v, cons
+        The problem's variables (with ``"rho2"``, ``"t"`` and ``key``) and constraints.
+    opts
+        Options with ``margin``, ``slack`` and ``max_margin``.
+    key
+        Name of the variable whose value says the solver returned a point.
+    make
+        ``make()`` builds the certificate from the solved variables.
+    verify
+        ``verify(certificate)`` returns its numpy margins.
+    ladder
+        Multiples of ``opts.slack`` tried in turn for phase 2.
+
+    Returns
+    -------
+    tuple
+        ``(status of the last phase run, certificate or None)``.
+    """
     import cvxpy as cp
 
-    v, cons = _build(pm, tau0, opts)
     status = _run(cp.Problem(cp.Minimize(v["rho2"]), cons + [v["t"] == opts.margin]))
     target = v["rho2"].value
     if target is None or not math.isfinite(float(target)):
         return status, None
-    target = float(target)
-    cert = None
+    target, cert = float(target), None
     # a looser target when the first is too tight (phase 1 may stop "inaccurate" below the
     # true optimum: then the best margin ``t`` is negative)
-    for slack in (opts.slack, 5.0 * opts.slack, 100.0 * opts.slack):
+    for slack in (f * opts.slack for f in ladder):
         status = _run(cp.Problem(cp.Maximize(v["t"]),
                                  cons + [v["rho2"] <= (1.0 + slack) * target,
                                          v["t"] <= opts.max_margin]))
-        if v["P"].value is None:
+        if v[key].value is None:
             continue
-        cert = _certificate(v, tau0)
+        cert = make()
         if v["t"].value is None or float(v["t"].value) <= 0:
             continue
-        if status == "optimal" and min(verify_modes(pm, cert, opts).values()) > 0:
+        if status == "optimal" and min(verify(cert).values()) > 0:
             break
     return status, cert
 

@@ -73,9 +73,10 @@ from ._modes import (
     _gamma,
     _region_matrix,
     _rows,
-    _run,
     best_eps,
+    mode_certificate,
     mode_regions,
+    two_phase,
     verify_modes,
 )
 
@@ -194,18 +195,7 @@ def _build(pm, c1: ModeCertificate, tau2: float, opts: NestedOptions):
 
 
 def _certificate(v, c1: ModeCertificate, tau2: float) -> NestedCertificate:
-    def val(x):
-        return np.asarray(x.value, dtype=float)
-
-    P = val(v["P"])
-    second = ModeCertificate(
-        P=0.5 * (P + P.T), p=val(v["p"]).reshape(-1, 1), S1=float(v["S1"].value),
-        S2=float(v["S2"].value), R1=max(float(v["R1"].value), 0.0),
-        R2=max(float(v["R2"].value), 0.0),
-        Qs=tuple(0.5 * (val(Q) + val(Q).T) for Q in v["Qs"]),
-        taus=tuple(np.maximum(val(t), 0.0) for t in v["taus"]),
-        lams=tuple(None if lam is None else val(lam) for lam in v["lams"]),
-        lure=0.0, tau0=float(tau2), v_max=float(v["v_max"].value))
+    second = mode_certificate(v, tau2)  # step 2 has no Lur'e term
     return NestedCertificate(first=c1, second=second,
                              sigmas=tuple(max(float(s.value), 0.0) for s in v["sigmas"]),
                              mu=max(float(v["mu"].value), 0.0))
@@ -230,31 +220,16 @@ def solve_nested(pm, first: ModeCertificate, tau2: float, opts: NestedOptions):
     tuple
         ``(status, NestedCertificate or None)``; verify it with :func:`verify_nested`.
     """
-    import cvxpy as cp
 
     from ..errors import ParameterError
 
     if first.lure != 0.0:
         raise ParameterError("the step-1 certificate must have no Lur'e term")
     v, cons = _build(pm, first, tau2, opts)
-    status = _run(cp.Problem(cp.Minimize(v["rho2"]), cons + [v["t"] == opts.margin]))
-    target = v["rho2"].value
-    if target is None or not math.isfinite(float(target)):
-        return status, None
-    target, cert = float(target), None
     # a finer ladder than _modes: step 2 loses ~3% of radius per rung at 5x
-    for slack in tuple(f * opts.slack for f in (1.0, 2.0, 3.0, 5.0, 100.0)):
-        status = _run(cp.Problem(cp.Maximize(v["t"]),
-                                 cons + [v["rho2"] <= (1.0 + slack) * target,
-                                         v["t"] <= opts.max_margin]))
-        if v["P"].value is None:
-            continue
-        cert = _certificate(v, first, tau2)
-        if v["t"].value is None or float(v["t"].value) <= 0:
-            continue
-        if status == "optimal" and min(verify_nested(pm, cert, opts).values()) > 0:
-            break
-    return status, cert
+    return two_phase(v, cons, opts, key="P", make=lambda: _certificate(v, first, tau2),
+                     verify=lambda cert: verify_nested(pm, cert, opts),
+                     ladder=(1.0, 2.0, 3.0, 5.0, 100.0))
 
 
 def verify_nested(pm, cert: NestedCertificate, opts: NestedOptions) -> dict[str, float]:
@@ -296,14 +271,14 @@ def verify_nested(pm, cert: NestedCertificate, opts: NestedOptions) -> dict[str,
 
 
 def radius_nested(pm, cert: NestedCertificate) -> dict[str, float]:
-    """The certified radius recomputed from the numeric certificate (module docstring).
+    """The radius of the ball around both level sets, from the numbers of both steps.
 
     Parameters
     ----------
     pm
-        Theorem 2 data.
+        Theorem 2 data both steps were solved for.
     cert
-        A :class:`NestedCertificate`.
+        A :class:`NestedCertificate` (the ball condition of the module docstring).
 
     Returns
     -------

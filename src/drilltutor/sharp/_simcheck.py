@@ -19,6 +19,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from ..operating import OperatingPoint
 
@@ -171,17 +172,26 @@ def lyapunov_along(pm, cert, point: OperatingPoint, *, ic: str = "large",
     -------
     LyapunovTrace
     """
-    from scipy.integrate import trapezoid
 
-    from ._modes import potential
 
     cert = getattr(cert, "second", cert)
     r = _simulate(point, ic, t_end=t_end, params=params, profile_every=profile_every)
     x, tp, d, Z = _projections(r, pm.m.N)
+    quad = np.einsum("ti,ij,tj->t", Z, cert.P, Z) + 2.0 * (Z @ cert.p).ravel()
+    return _trace(pm, cert, (x, tp, d, Z), quad)
+
+
+def _trace(pm, cert, samples: tuple, quad: NDArray[np.float64]) -> LyapunovTrace:
+    """``V`` = ``quad`` (its finite-dimensional part) plus the kernel and Lur'e terms of
+    ``cert`` along the projected samples ``(x, tp, d, Z)``, and its tested decrease."""
+    from scipy.integrate import trapezoid
+
+    from ._modes import potential
+
+    x, tp, d, Z = samples
     w1 = cert.S1 + x * cert.R1
     w2 = cert.S2 + (1.0 - x) * cert.R2
-    V = (np.einsum("ti,ij,tj->t", Z, cert.P, Z) + 2.0 * (Z @ cert.p).ravel()
-         + trapezoid(w1 * d[..., 0] ** 2 + w2 * d[..., 1] ** 2, x, axis=1))
+    V = quad + trapezoid(w1 * d[..., 0] ** 2 + w2 * d[..., 1] ** 2, x, axis=1)
     V = V + 2.0 * cert.lure * potential(pm, Z[:, 0]) / pm.torque_unit
     H = np.sqrt(Z[:, 0] ** 2 + Z[:, 1] ** 2
                 + 0.5 * trapezoid(d[..., 0] ** 2 + d[..., 1] ** 2, x, axis=1))
@@ -346,9 +356,7 @@ def slope_lyapunov_along(pm, cert, point: OperatingPoint, *, ic: str = "large",
     -------
     LyapunovTrace
     """
-    from scipy.integrate import trapezoid
 
-    from ._modes import potential
 
     r = _simulate(point, ic, t_end=t_end, params=params, profile_every=profile_every)
     x, tp, d, Z = _projections(r, pm.m.N)
@@ -358,17 +366,6 @@ def slope_lyapunov_along(pm, cert, point: OperatingPoint, *, ic: str = "large",
     psi_t = np.array([_lowpass(r.t, fs, a) for a in cert.torque_poles]).reshape(-1, r.t.size)
     idx = np.clip(np.searchsorted(r.t, tp), 0, r.t.size - 1)
     Za = np.concatenate([Z, psi[:, idx].T, psi_t[:, idx].T], axis=1)
-    w1 = cert.S1 + x * cert.R1
-    w2 = cert.S2 + (1.0 - x) * cert.R2
-    V = (np.einsum("ti,ij,tj->t", Za, cert.Pa, Za) + 2.0 * (Za @ cert.pa).ravel()
-         + trapezoid(w1 * d[..., 0] ** 2 + w2 * d[..., 1] ** 2, x, axis=1))
-    V = V + 2.0 * cert.lure * potential(pm, Z[:, 0]) / pm.torque_unit
-    V = V + (cert.kappas @ eta[:, idx]) / pm.torque_unit
-    H = np.sqrt(Z[:, 0] ** 2 + Z[:, 1] ** 2
-                + 0.5 * trapezoid(d[..., 0] ** 2 + d[..., 1] ** 2, x, axis=1))
-    dV = np.diff(V) / np.diff(tp)
-    rhs = -cert.tau0 * (0.5 * (V[1:] + V[:-1]) - cert.v_max)
-    res = float(np.max(dV - rhs) / (cert.tau0 * cert.v_max))
-    sel = tp >= tp[-1] * 2.0 / 3.0
-    return LyapunovTrace(t=tp, V=V, H=H, residual=res, max_V=float(V[sel].max() / cert.v_max),
-                         v_max=cert.v_max)
+    quad = (np.einsum("ti,ij,tj->t", Za, cert.Pa, Za) + 2.0 * (Za @ cert.pa).ravel()
+            + (cert.kappas @ eta[:, idx]) / pm.torque_unit)
+    return _trace(pm, cert, (x, tp, d, Z), quad)

@@ -88,6 +88,7 @@ from ..friction import FrictionLaw
 from ..theorem1 import S_N, he
 from ._modes import (
     _CAP,
+    FamilyFields,
     ModeOptions,
     Region,
     _base,
@@ -96,11 +97,14 @@ from ._modes import (
     _facts,
     _gamma,
     _rows,
-    _run,
     _unit,
     best_eps,
     mode_regions,
     potential,
+    shared_fields,
+    symmetric_value,
+    two_phase,
+    value,
 )
 
 __all__ = ["SlopeOptions", "SlopeCertificate", "solve_slope", "verify_slope",
@@ -141,7 +145,7 @@ class SlopeOptions:
 
 
 @dataclass(frozen=True)
-class SlopeCertificate:
+class SlopeCertificate(FamilyFields):
     """Numeric decision variables of one slope solve.
 
     Attributes
@@ -164,18 +168,8 @@ class SlopeCertificate:
 
     Pa: NDArray[np.float64]
     pa: NDArray[np.float64]
-    S1: float
-    S2: float
-    R1: float
-    R2: float
-    Qs: tuple[NDArray[np.float64], ...]
-    taus: tuple[NDArray[np.float64], ...]
-    lams: tuple[NDArray[np.float64] | None, ...]
-    lure: float
     kappas: NDArray[np.float64]
     poles: tuple[float, ...]
-    tau0: float
-    v_max: float
     torque_poles: tuple[float, ...] = ()
 
 
@@ -333,21 +327,11 @@ def _check_poles(poles, tau0: float, empty: bool = False) -> None:
 
 
 def _certificate(v, tau0: float, poles, torque_poles=()) -> SlopeCertificate:
-    def val(x):
-        return np.asarray(x.value if hasattr(x, "value") else x, dtype=float)
-
-    Pa = val(v["Pa"])
     return SlopeCertificate(
-        Pa=0.5 * (Pa + Pa.T), pa=val(v["pa"]).reshape(-1, 1), S1=float(v["S1"].value),
-        S2=float(v["S2"].value), R1=max(float(v["R1"].value), 0.0),
-        R2=max(float(v["R2"].value), 0.0),
-        Qs=tuple(0.5 * (val(Q) + val(Q).T) for Q in v["Qs"]),
-        taus=tuple(np.maximum(val(t), 0.0) for t in v["taus"]),
-        lams=tuple(None if lam is None else val(lam) for lam in v["lams"]),
-        lure=0.0 if v["lure"] is None else max(float(v["lure"].value), 0.0),
-        kappas=np.maximum(val(v["kappas"]), 0.0), poles=tuple(float(a) for a in poles),
-        tau0=float(tau0), v_max=float(v["v_max"].value),
-        torque_poles=tuple(float(a) for a in torque_poles))
+        Pa=symmetric_value(v["Pa"]), pa=value(v["pa"]).reshape(-1, 1),
+        kappas=np.maximum(value(v["kappas"]), 0.0), poles=tuple(float(a) for a in poles),
+        tau0=float(tau0), torque_poles=tuple(float(a) for a in torque_poles),
+        **shared_fields(v))
 
 
 def solve_slope(pm, tau0: float, opts: SlopeOptions):
@@ -367,26 +351,10 @@ def solve_slope(pm, tau0: float, opts: SlopeOptions):
     tuple
         ``(status, SlopeCertificate or None)``; verify it with :func:`verify_slope`.
     """
-    import cvxpy as cp
-
     v, cons = _build(pm, tau0, opts)
-    status = _run(cp.Problem(cp.Minimize(v["rho2"]), cons + [v["t"] == opts.margin]))
-    target = v["rho2"].value
-    if target is None or not math.isfinite(float(target)):
-        return status, None
-    target, cert = float(target), None
-    for slack in (opts.slack, 5.0 * opts.slack, 100.0 * opts.slack):
-        status = _run(cp.Problem(cp.Maximize(v["t"]),
-                                 cons + [v["rho2"] <= (1.0 + slack) * target,
-                                         v["t"] <= opts.max_margin]))
-        if v["Pa"].value is None:
-            continue
-        cert = _certificate(v, tau0, opts.poles, opts.torque_poles)
-        if v["t"].value is None or float(v["t"].value) <= 0:
-            continue
-        if status == "optimal" and min(verify_slope(pm, cert, opts).values()) > 0:
-            break
-    return status, cert
+    return two_phase(v, cons, opts, key="Pa",
+                     make=lambda: _certificate(v, tau0, opts.poles, opts.torque_poles),
+                     verify=lambda cert: verify_slope(pm, cert, opts))
 
 
 def _values(cert: SlopeCertificate, i: int, lure) -> dict:
