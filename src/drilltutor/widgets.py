@@ -40,13 +40,13 @@ __all__ = [
 #: The one-line note under every live-only widget.
 LIVE_NOTE = "Controls run live in Jupyter; this page shows the figure at the default values."
 _FONT = {"size": 16}  # the body text size of the book: read at 1280 and 390 px alike
-_LEGEND_BELOW = {"orientation": "h", "x": 0.0, "xanchor": "left", "y": -0.22,
+_LEGEND_BELOW = {"orientation": "h", "x": 0.0, "xanchor": "left", "y": -0.3,
                  "yanchor": "top"}
 
 
 def _layout(xtitle: str, ytitle: str, **extra: Any) -> dict[str, Any]:
     base = {
-        "font": _FONT, "height": 460, "margin": {"l": 70, "r": 20, "t": 50, "b": 110},
+        "font": _FONT, "height": 490, "margin": {"l": 70, "r": 20, "t": 50, "b": 150},
         "xaxis": {"title": {"text": xtitle}, "zeroline": False},
         "yaxis": {"title": {"text": ytitle}, "zeroline": False},
         "legend": _LEGEND_BELOW, "showlegend": True, "template": None,
@@ -279,14 +279,14 @@ def explore_legendre(
     ]
     # stacked, not side by side: both panels keep the full width on a phone
     layout = _layout("normalised position x [-]", "f(x) and its projection [-]",
-                     height=640, margin={"l": 70, "r": 20, "t": 50, "b": 90},
+                     height=660, margin={"l": 70, "r": 20, "t": 50, "b": 120},
                      xaxis={"title": {"text": "normalised position x [-]"}, "anchor": "y"},
                      yaxis={"title": {"text": "f(x), projection [-]"}, "domain": [0.6, 1.0]},
                      xaxis2={"title": {"text": "order N [-]"}, "anchor": "y2"},
                      yaxis2={"title": {"text": "Bessel gap [-]"}, "type": "log",
                              "anchor": "x2", "domain": [0.0, 0.4], "dtick": 1,
                              "exponentformat": "power"},
-                     legend={**_LEGEND_BELOW, "y": -0.12})
+                     legend={**_LEGEND_BELOW, "y": -0.17})
     n0, k0 = default
     i0 = names.index(n0) if n0 in names else 0
     j0 = int(np.argmin(np.abs(np.asarray(orders) - k0)))

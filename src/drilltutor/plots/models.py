@@ -348,13 +348,13 @@ def profile_animation_html(
          "mode": "lines", "name": "Ω<sub>0</sub>", "line": {"color": "black", "dash": "dot"}},
     ]
     layout = {
-        "font": {"size": 16}, "height": 420, "showlegend": True, "template": None,
-        "plot_bgcolor": "white", "margin": {"l": 70, "r": 20, "t": 50, "b": 100},
+        "font": {"size": 16}, "height": 450, "showlegend": True, "template": None,
+        "plot_bgcolor": "white", "margin": {"l": 70, "r": 20, "t": 50, "b": 130},
         "xaxis": {"title": {"text": "position x (0: rotary table, 1: bit)"},
                   "range": [0, 1]},
         "yaxis": {"title": {"text": "angular speed φ<sub>t</sub> [rad/s]"},
                   "range": [lo - pad, hi + pad]},
-        "legend": {"orientation": "h", "x": 0.0, "y": -0.25, "yanchor": "top"},
+        "legend": {"orientation": "h", "x": 0.0, "y": -0.33, "yanchor": "top"},
     }
     kf = build([Control("t", "time t [s]", stamps, 0, fmt="{:.2f}", play_fps=float(fps))],
                frame, traces, layout,
