@@ -295,10 +295,9 @@ def slope_facts_along(pm, opts, point: OperatingPoint, *, ic: str = "rest",
         Theorem 2 data.
     opts
         :class:`drilltutor.sharp.SlopeOptions` (its poles and friction modes).
-    point
-        Operating point of the simulation.
-    ic, t_end, params
-        Initial condition (:data:`IC_NAMES`), horizon and parameters.
+    point, ic, t_end, params
+        The simulated run: operating point, initial condition (:data:`IC_NAMES`), horizon
+        and parameters.
 
     Returns
     -------
