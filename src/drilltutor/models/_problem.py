@@ -209,21 +209,22 @@ def initial_state(problem: Problem, ics: list[InitialCondition]) -> State:
 
 
 def record(
-    problem: Problem, state: State, rec: Records, j: int, t: float, stuck, observed=None
+    problem: Problem, state: State, rec: Records, j: int, t: float, stuck, field=None
 ) -> None:
     """Write record ``j`` (time ``t``) for the whole batch (vectorised).
 
-    ``observed`` is ``(phi_t0, field energy)`` of every member when the stepper holds the
-    field elsewhere than ``state.U`` (default: both computed from ``state.U``).
+    ``field`` is the field of every member as rows ``(B, 2 (cells + 1))``, ``chi_1`` nodes
+    then ``chi_2`` nodes (default: ``state.U``'s); a stepper that holds the field in a
+    layout of its own passes a view of it.
     """
     B = problem.B
-    if observed is None:
-        d = rec.scratch(B, problem.Uinf.size // B)
-        np.subtract(state.U.reshape(B, -1), problem.Uinf.reshape(B, -1), out=d)
-        np.multiply(d, d, out=d)
-        phi_t0, e = 0.5 * (state.U[:, 0, 0] + state.U[:, 1, 0]), d @ problem.wflat
-    else:
-        phi_t0, e = observed
+    if field is None:
+        field = state.U.reshape(B, -1)
+    d = rec.scratch(B, problem.Uinf.size // B)
+    np.subtract(field, problem.Uinf.reshape(B, -1), out=d)
+    np.multiply(d, d, out=d)
+    e = d @ problem.wflat
+    phi_t0 = 0.5 * (field[:, 0] + field[:, problem.cells + 1])
     e += (state.z1 - problem.zinf[:, 0]) ** 2 + (state.z2 - problem.zinf[:, 1]) ** 2
     col = rec.R[:, :, j]
     col[:, 0] = state.z1
@@ -251,19 +252,18 @@ def check_divergence(state: State, t: float) -> None:
 
 
 def advance_steps(
-    problem: Problem, state: State, k1: int, rec: Records, step, stuck, observe=None
+    problem: Problem, state: State, k1: int, rec: Records, step, stuck, field=None
 ) -> None:
     """Steps ``state.k + 1 .. k1`` of a vectorised stepper: ``step(state, k)`` advances
     every member, then the bound is checked and the step recorded (``stuck(state)``;
-    ``observe()`` gives the ``observed`` argument of :func:`record`, if any)."""
+    ``field()`` gives the ``field`` argument of :func:`record`, if any)."""
     for k in range(int(state.k.min()) + 1, k1 + 1):
         step(state, k)
         t = k * problem.dt
         check_divergence(state, t)
         j = rec.slot(k, problem.n_steps)
         if j >= 0:
-            obs = None if observe is None else observe()
-            record(problem, state, rec, j, t, stuck(state), obs)
+            record(problem, state, rec, j, t, stuck(state), None if field is None else field())
         if not state.alive.any():
             break
     state.k[:] = k1

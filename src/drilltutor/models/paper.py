@@ -122,8 +122,6 @@ class FirstOrderStepper:
         self.W = np.empty((2, n1, B))
         self.V = np.empty_like(self.W)
         self.s = np.empty((n1, B))
-        self.d = np.empty((B, 2 * n1))
-        self.Uinf_flat = problem.Uinf.reshape(B, -1)
         p = problem.p
         self.nu = p.c * problem.dt * problem.cells  # CFL number
         self.g2 = 0.5 * p.gamma_t * problem.dt
@@ -160,14 +158,10 @@ class FirstOrderStepper:
         V[0, n] = 2.0 * state.z1 - V[1, n]
         self.W, self.V = V, W
 
-    def observe(self) -> tuple[NDArray, NDArray]:
-        """``phi_t(0)`` and the field part of the energy of every member (from ``W``)."""
-        W, d, pb = self.W, self.d, self.pb
-        # on record's layout (member first): the same differences, squares and sum as there,
-        # so that the energy too is bitwise that of a step on ``state.U``
-        np.subtract(W.reshape(-1, pb.B).T, self.Uinf_flat, out=d)
-        np.multiply(d, d, out=d)
-        return 0.5 * (W[0, 0] + W[1, 0]), d @ pb.wflat
+    def field(self) -> NDArray:
+        """The field as :func:`~._problem.record` reads it, rows ``(B, 2 (cells + 1))``:
+        a view of ``W`` (no copy)."""
+        return self.W.reshape(-1, self.pb.B).T
 
     def advance(self, state: State, k1: int, rec: Records) -> None:
         """Steps ``state.k + 1 .. k1``, recording and checking the bound."""
@@ -175,8 +169,8 @@ class FirstOrderStepper:
         self.W[...] = state.U.transpose(1, 2, 0)
         if pb.model.linear:
             none = np.zeros(pb.B, dtype=bool)
-            advance_steps(pb, state, k1, rec, self.step, lambda st: none, self.observe)
+            advance_steps(pb, state, k1, rec, self.step, lambda st: none, self.field)
         else:
             stuck = lambda st: np.abs(st.z1) <= self.kick  # noqa: E731
-            advance_steps(pb, state, k1, rec, self.step, stuck, self.observe)
+            advance_steps(pb, state, k1, rec, self.step, stuck, self.field)
         state.U[...] = self.W.transpose(2, 0, 1)
