@@ -53,28 +53,16 @@ def _png(fig: Figure, layout: str) -> bytes:
     return buf.getvalue()
 
 
+_UNPICKLABLE = (pickle.PicklingError, AttributeError, TypeError)
+
+
 def _copy(fig: Figure) -> Figure:
     """A deep copy (by pickling): the caller's figure stays as drawn."""
     return pickle.loads(pickle.dumps(fig))
 
 
-def desktop_png(fig: Figure) -> bytes:
-    """The figure as drawn (the book's 7 in width, the book's text sizes), as PNG bytes.
-
-    Parameters
-    ----------
-    fig
-        A figure of :mod:`drilltutor.plots`.
-
-    Returns
-    -------
-    bytes
-        PNG at the book's dpi, tagged ``drilltutor-layout = desktop``.
-    """
-    try:
-        fig = _copy(fig)
-    except (pickle.PicklingError, AttributeError, TypeError):
-        pass  # then the caller's figure itself is laid out for display
+def _desktop(fig: Figure) -> bytes:
+    """Lay ``fig`` out for the column, in place, and render it."""
     # a legend or label added in a notebook after the plot function gets the book's size,
     # and a legend made wider than the figure there gets fewer columns
     enforce_sizes(fig)
@@ -83,6 +71,27 @@ def desktop_png(fig: Figure) -> bytes:
     if fig._suptitle is not None:
         _wrap_to(fig._suptitle, fig, 0.95 * fig.bbox.width)
     return _png(fig, "desktop")
+
+
+def desktop_png(fig: Figure) -> bytes:
+    """The figure as drawn (the book's 7 in width, the book's text sizes), as PNG bytes.
+
+    Parameters
+    ----------
+    fig
+        A figure of :mod:`drilltutor.plots` (laid out on a copy; an unpicklable one is laid
+        out itself).
+
+    Returns
+    -------
+    bytes
+        PNG at the book's dpi, tagged ``drilltutor-layout = desktop``.
+    """
+    try:
+        fig = _copy(fig)
+    except _UNPICKLABLE:
+        pass
+    return _desktop(fig)
 
 
 def _main_axes(fig: Figure) -> list:
@@ -203,7 +212,11 @@ def phone_png(fig: Figure) -> bytes:
     bytes
         PNG 3.4 in wide at the book's dpi, tagged ``drilltutor-layout = phone``.
     """
-    phone = _copy(fig)
+    return _phone(_copy(fig))
+
+
+def _phone(phone: Figure) -> bytes:
+    """Lay ``phone`` (a copy) out for a phone, in place, and render it."""
     enforce_sizes(phone)
     axes = _main_axes(phone)
     rows = _stack(phone, axes)
@@ -239,11 +252,13 @@ def figure_png_bundle(fig: Figure) -> tuple[str, dict[str, str]]:
     tuple
         ``(base64 desktop PNG, {PHONE_KEY: base64 phone PNG})``.
     """
-    desktop = base64.b64encode(desktop_png(fig)).decode("ascii")
+    def b64(png: bytes) -> str:
+        return base64.b64encode(png).decode("ascii")
+
     try:
-        phone = base64.b64encode(phone_png(fig)).decode("ascii")
-    except (pickle.PicklingError, AttributeError, TypeError):
+        blob = pickle.dumps(fig)  # once: both renderings start from a copy of it
+    except _UNPICKLABLE:
         # a figure holding an unpicklable artist still displays; the book's browser test
         # then reports its phone text as too small
-        return desktop, {}
-    return desktop, {PHONE_KEY: phone}
+        return b64(_desktop(fig)), {}
+    return b64(_desktop(pickle.loads(blob))), {PHONE_KEY: b64(_phone(pickle.loads(blob)))}
