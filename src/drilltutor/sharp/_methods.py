@@ -53,9 +53,7 @@ from ._slope import SlopeOptions, radius_slope, solve_slope, verify_slope
 
 __all__ = ["METHODS", "MethodResult", "BestBound", "bound_stick", "bound_piecewise",
            "bound_modes", "bound_shifted", "bound_lure", "bound_slope", "bound_nested",
-           "run_method",
-           "best_bound",
-           "TAU0_FRACTIONS", "BEST_METHODS"]
+           "run_method", "best_bound", "TAU0_FRACTIONS", "BEST_METHODS"]
 
 METHODS: tuple[str, ...] = ("stick", "piecewise", "modes", "shifted", "lure", "slope",
                              "nested")
@@ -254,12 +252,19 @@ def _mode_job(job: tuple) -> dict[str, Any]:
     pm = build_practical(params, point.kp, point.ki, N, point.omega0)
     solve, verify, radius = _SOLVERS[type(opts)]
     status, cert = solve(pm, tau0, opts)
+    return _decided(status, cert, tau0, lambda c: verify(pm, c, opts), lambda c: radius(pm, c))
+
+
+def _decided(status: str, cert, tau0: float, verify, radius) -> dict[str, Any]:
+    """One solve's verdict: feasible, with its radius as the bound, only when the solver
+    said optimal, every numpy margin ``verify(cert)`` is positive and ``radius(cert)`` is
+    finite."""
     if cert is None:
         verdict = "infeasible" if status == "infeasible" else "inconclusive"
         return {"status": status, "verdict": verdict, "bound": math.inf, "margins": {},
                 "cert": None, "tau0": tau0}
-    margins = verify(pm, cert, opts)
-    rho = radius(pm, cert)["rho"]
+    margins = verify(cert)
+    rho = radius(cert)["rho"]
     ok = status == "optimal" and all(v > 0 for v in margins.values()) and math.isfinite(rho)
     return {"status": status, "verdict": "feasible" if ok else "inconclusive",
             "bound": rho if ok else math.inf, "margins": margins, "cert": cert, "tau0": tau0}
@@ -382,15 +387,8 @@ def _nested_job(job: tuple) -> dict[str, Any]:
     params, point, N, tau2, first, opts = job
     pm = build_practical(params, point.kp, point.ki, N, point.omega0)
     status, cert = solve_nested(pm, first, tau2, opts)
-    if cert is None:
-        verdict = "infeasible" if status == "infeasible" else "inconclusive"
-        return {"status": status, "verdict": verdict, "bound": math.inf, "margins": {},
-                "cert": None, "tau0": tau2}
-    margins = verify_nested(pm, cert, opts)
-    rho = radius_nested(pm, cert)["rho"]
-    ok = status == "optimal" and all(v > 0 for v in margins.values()) and math.isfinite(rho)
-    return {"status": status, "verdict": "feasible" if ok else "inconclusive",
-            "bound": rho if ok else math.inf, "margins": margins, "cert": cert, "tau0": tau2}
+    return _decided(status, cert, tau2, lambda c: verify_nested(pm, c, opts),
+                    lambda c: radius_nested(pm, c))
 
 
 def bound_nested(N: int = 5, point: OperatingPoint | None = None, *,
