@@ -75,4 +75,8 @@ sphinx:
       use_fullscreen_button: false
     suppress_warnings: ["mystnb.unknown_mime_type"]
     nb_merge_streams: true
+    # An explorer's output holds a live widget view and its kernel-free HTML: the static book
+    # shows the kernel-free one (no control there needs a kernel).
+    nb_mime_priority_overrides:
+      - ["html", "application/vnd.jupyter.widget-view+json", null]
     nb_render_markdown_format: myst

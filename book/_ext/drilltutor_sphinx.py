@@ -10,6 +10,12 @@
 * Every figure gets its phone rendering: a PNG output whose metadata carries
   ``drilltutor-phone`` (:mod:`drilltutor.plots._phone`) gains a second image node next to
   the desktop one, and ``drilltutor.css`` shows one of the two by the width of the screen.
+* Numbers in the prose are jupyterlab-myst inline expressions ``{eval}`expr```: the result
+  stored in the Markdown cell's ``user_expressions`` (``tools/execute.py``) replaces each one
+  before MyST parses the page; a missing or failed one is a build warning (an error under -W).
+  The notebooks' saved widget state is dropped: the static book shows every explorer by its
+  kernel-free rendering (``nb_mime_priority_overrides`` in ``_config.yml``), never a control
+  that needs a kernel.
 * The ``drilltutor-table`` directive renders a parameter table from the library at build time
   (the notation page): ``notation``, ``lumped``, ``friction``, ``physical`` or ``normalized``.
 """
@@ -149,8 +155,50 @@ class ParameterTable(SphinxDirective):
         return [table]
 
 
+def _inline_numbers(app, docname, source):
+    """Substitute the stored inline expressions of a notebook; drop its widget state."""
+    path = Path(app.env.doc2path(docname))
+    if path.suffix != ".ipynb":
+        return
+    from sphinx.util import logging
+
+    from drilltutor.inline import EXPRESSION, shown
+
+    log = logging.getLogger(__name__)
+    nb = json.loads(source[0])
+    for k, cell in enumerate(nb.get("cells", [])):
+        if cell.get("cell_type") != "markdown":
+            continue
+        text = "".join(cell.get("source", ""))
+        if "{eval}" not in text:
+            continue
+        stored = {e.get("expression"): e.get("result", {})
+                  for e in (cell.get("metadata") or {}).get("user_expressions") or []}
+
+        def sub(m, stored=stored, k=k):
+            expr = m.group(1)
+            if expr not in stored:
+                log.warning(f"{docname}: cell {k}: inline expression {expr!r} has no stored "
+                            "result (run tools/execute.py)", location=docname)
+                return "??"
+            try:
+                out = shown(stored[expr])
+            except ValueError as exc:
+                log.warning(f"{docname}: cell {k}: {exc}", location=docname)
+                return "??"
+            if out.startswith(("np.", "array(")):
+                log.warning(f"{docname}: cell {k}: {expr!r} shows {out!r}: format it as a str",
+                            location=docname)
+            return out
+
+        cell["source"] = EXPRESSION.sub(sub, text)
+    nb.get("metadata", {}).pop("widgets", None)
+    source[0] = json.dumps(nb)
+
+
 def setup(app):
     app.connect("builder-inited", _add_static)
+    app.connect("source-read", _inline_numbers)
     app.add_js_file("widgets-assets-path.js", priority=200)
     app.add_js_file("mathjax-hub-shim.js", defer="defer", priority=510)
     app.add_js_file("drilltutor-live.js", defer="defer", priority=520)

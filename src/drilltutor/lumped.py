@@ -422,6 +422,8 @@ def _integrate(loop: _Loop, y, t_end: float, n_out: int, rtol: float):
     events = [(0.0, "stick")] if mode == 0 else []
     t = 0.0
     for _ in range(100000):
+        if t >= t_end:  # a switch exactly at the end: nothing is left to integrate
+            break
         ev = loop.event(mode)
         sol = solve_ivp(
             loop.rhs,
@@ -435,9 +437,11 @@ def _integrate(loop: _Loop, y, t_end: float, n_out: int, rtol: float):
             method="RK45",
             max_step=0.05,
         )
-        ts.append(sol.t)
-        ys.append(sol.y)
-        modes.append(np.full(sol.t.size, mode))
+        # solve_ivp hands back lists when no point of t_eval lies in a (short) phase
+        st = np.asarray(sol.t, dtype=float).ravel()
+        ts.append(st)
+        ys.append(np.asarray(sol.y, dtype=float).reshape(len(y), st.size))
+        modes.append(np.full(st.size, mode))
         if sol.status != 1:
             break
         t = float(sol.t_events[0][0])

@@ -18,6 +18,11 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .explorer import Choice as Choice
+from .explorer import Explorer as Explorer
+from .explorer import Response as Response
+from .explorer import Slider as Slider
+from .explorer import plot_layout as plot_layout
 from .plots.kernelfree import Control, KernelFreeFigure, build
 
 if TYPE_CHECKING:  # heavy imports stay out of `import drilltutor.widgets`
@@ -27,6 +32,11 @@ if TYPE_CHECKING:  # heavy imports stay out of `import drilltutor.widgets`
     from .practical import BoundCurve
 
 __all__ = [
+    "Explorer",
+    "Slider",
+    "Choice",
+    "Response",
+    "plot_layout",
     "interactive_figure",
     "figure_png",
     "explore_friction",

@@ -29,8 +29,6 @@ __all__ = ["Control", "KernelFreeFigure", "build", "compact"]
 
 #: Marker class the Sphinx extension looks for to load plotly.js on a page.
 CSS_CLASS = "dt-kernelfree"
-#: Used only outside the book (a notebook without plotly.js on the page).
-_FALLBACK_CDN = "https://cdn.plot.ly/plotly-basic-2.35.2.min.js"
 
 
 @dataclass(frozen=True)
@@ -145,7 +143,8 @@ class KernelFreeFigure:
                                            for k, v in d.items()}
 
         traces = [shared(t) for t in self.traces]
-        frames = {k: {"data": [shared(d) for d in f["data"]], "title": f["title"]}
+        frames = {k: {"data": [shared(d) for d in f["data"]], "title": f["title"],
+                      **({"summary": f["summary"]} if f.get("summary") else {})}
                   for k, f in self.frames.items()}
         return {
             "traces": traces,
@@ -187,7 +186,8 @@ class KernelFreeFigure:
         return (
             f'<div class="{CSS_CLASS}" id="{self.ident}">'
             f'<div class="dt-kf-controls">{self._controls_html()}</div>'
-            f'<div class="dt-kf-plot" role="img" aria-label="{alt}"></div>{cap}'
+            f'<div class="dt-kf-plot" role="img" aria-label="{alt}"></div>'
+            f'<p class="dt-kf-summary" aria-live="polite"></p>{cap}'
             f'<p class="dt-kf-note">Kernel-free: every position of the controls was computed '
             f"when the notebook ran.</p>"
             f'<script type="application/json" class="dt-kf-data">{data}</script>'
@@ -249,7 +249,8 @@ def build(
                 data.append(None)
             else:
                 data.append({k: compact(v) for k, v in d.items()})
-        frames[",".join(map(str, idx))] = {"data": data, "title": fr.get("title", "")}
+        frames[",".join(map(str, idx))] = {"data": data, "title": fr.get("title", ""),
+                                           "summary": fr.get("summary", "")}
     return KernelFreeFigure(tuple(dict(t) for t in traces), dict(layout), tuple(controls),
                             frames, caption, alt)
 
@@ -287,6 +288,8 @@ _SCRIPT = r"""
     window.Plotly.react(plot, traces(frame), layout,
                         {responsive: true, displaylogo: false, displayModeBar: false});
     root.dataset.lastDrawMs = (performance.now() - t0).toFixed(1);
+    var summary = root.querySelector(".dt-kf-summary");
+    if (summary) { summary.innerHTML = frame.summary || ""; }
     root.dataset.state = key();
     for (var i = 0; i < inputs.length; i++) {
       var out = inputs[i].parentNode.querySelector("output");
@@ -317,13 +320,12 @@ _SCRIPT = r"""
   }
   function go() {
     if (window.Plotly) { start(); return; }
-    var s = document.createElement("script");
-    s.src = "__CDN__";
-    s.onload = start;
-    document.head.appendChild(s);
+    // no network is ever asked for: outside the book (whose pages serve plotly.js) say so
+    plot.textContent = "This precomputed figure is drawn by the book's pages; in Jupyter, "
+      + "run the cell: its explorer answers live.";
   }
   if (document.readyState === "loading") {
     document.addEventListener("DOMContentLoaded", go);
   } else { go(); }
 })();
-""".replace("__CDN__", _FALLBACK_CDN)
+"""

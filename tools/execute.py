@@ -1,0 +1,111 @@
+"""Execute the book's notebooks in place, filling the inline numbers of their text.
+
+    .venv/bin/python tools/execute.py book/02_lumped.ipynb [book/03_distributed.ipynb ...]
+    .venv/bin/python tools/execute.py --all
+
+Like ``jupyter execute --inplace`` (nbclient, the notebook's folder as working directory,
+widget state stored), and in addition every Markdown cell's ``{eval}`expr``` inline
+expressions are evaluated in the kernel at that cell's place in the run -- what JupyterLab
+with jupyterlab-myst does when it runs a Markdown cell -- and stored in the cell's
+``metadata.user_expressions`` (see ``drilltutor.inline``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import nbformat
+from nbclient import NotebookClient
+from nbclient.util import ensure_async
+
+from drilltutor.inline import expressions
+
+ROOT = Path(__file__).resolve().parents[1]
+#: named in every notebook, so that JupyterLab never asks which kernel to start
+KERNELSPEC = {"name": "python3", "display_name": "Python 3 (ipykernel)", "language": "python"}
+
+
+CHECK_TAG = "inline-check"  # the chapter's last cell: drilltutor.inline.check(...)
+
+
+class InlineClient(NotebookClient):
+    """nbclient that also evaluates the inline expressions of Markdown cells."""
+
+    def __init__(self, nb, path: Path, **kw):
+        super().__init__(nb, **kw)
+        self.path = path
+
+    async def async_execute_cell(self, cell, cell_index, execution_count=None,
+                                 store_history=True):
+        if CHECK_TAG in cell.metadata.get("tags", []):
+            # the check reads the notebook file: give it this run's inline numbers first
+            nbformat.write(self.nb, self.path)
+        if cell.cell_type != "markdown":
+            return await super().async_execute_cell(cell, cell_index, execution_count,
+                                                    store_history)
+        exprs = expressions(cell.source)
+        if not exprs:
+            cell.metadata.pop("user_expressions", None)
+            return cell
+        msg_id = await ensure_async(self.kc.execute(
+            "", silent=False, store_history=False,
+            user_expressions={str(i): e for i, e in enumerate(exprs)}))
+        reply = await self.async_wait_for_reply(msg_id, cell)
+        results = reply["content"].get("user_expressions", {})
+        cell.metadata["user_expressions"] = [
+            {"expression": e, "result": results[str(i)]} for i, e in enumerate(exprs)]
+        bad = [e for i, e in enumerate(exprs) if results[str(i)].get("status") != "ok"]
+        if bad:
+            raise RuntimeError(f"cell {cell_index}: inline expression(s) failed: {bad}")
+        return cell
+
+
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+KERNEL_FREE = 'class="dt-kernelfree"'  # drilltutor.plots.kernelfree.CSS_CLASS
+
+
+def strip_live_views(nb) -> None:
+    """Store an explorer's output without its live widget view, and no widget state.
+
+    The live view needs a kernel anyway (a reader runs the cell to get it back); its saved
+    state would carry Plotly's whole widget bundle (about 5 MB) per explorer.  Without it a
+    stored notebook opened in JupyterLab draws the explorer's default state with
+    JupyterLab's own Plotly renderer, and the book its kernel-free rendering.
+    """
+    for cell in nb.cells:
+        for out in cell.get("outputs", []):
+            data = out.get("data", {})
+            if WIDGET_VIEW in data and KERNEL_FREE in str(data.get("text/html", "")):
+                del data[WIDGET_VIEW]
+    nb.metadata.pop("widgets", None)
+
+
+def execute(path: Path, timeout: int = 1800) -> float:
+    nb = nbformat.read(path, as_version=4)
+    nb.metadata["kernelspec"] = KERNELSPEC
+    t0 = time.perf_counter()
+    InlineClient(nb, path, timeout=timeout, kernel_name="python3",
+                 resources={"metadata": {"path": str(path.parent)}}).execute()
+    strip_live_views(nb)
+    nbformat.write(nb, path)
+    return time.perf_counter() - t0
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("notebooks", nargs="*", type=Path)
+    ap.add_argument("--all", action="store_true", help="every notebook under book/")
+    args = ap.parse_args(argv)
+    paths = sorted((ROOT / "book").glob("*.ipynb")) if args.all else args.notebooks
+    if not paths:
+        ap.error("name notebooks or --all")
+    for p in paths:
+        print(f"{p}: {execute(p):.1f} s", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
