@@ -79,4 +79,6 @@ sphinx:
     # shows the kernel-free one (no control there needs a kernel).
     nb_mime_priority_overrides:
       - ["html", "application/vnd.jupyter.widget-view+json", null]
+      # a captioned drilltutor.tables.table carries a MyST {table}: numbered, {numref}-able
+      - ["html", "text/markdown", 25]
     nb_render_markdown_format: myst

@@ -15,6 +15,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
 from types import MappingProxyType
 
+from .errors import ParameterError
 from .paper import PRINTED
 from .parameters import (
     FrictionParameters,
@@ -262,11 +263,36 @@ class Table:
     rows : tuple of tuple
         Header row first, then the body rows (every row as long as the header).
     caption : str or None
-        Shown above the table.
+        Shown above the table (MyST: ``$...$`` is typeset).
+    label : str or None
+        Target name (``tab-...``): the book numbers the table and ``{numref}`` refers to it.
     """
 
     rows: tuple[tuple[object, ...], ...]
     caption: str | None = None
+    label: str | None = None
+
+    def _repr_markdown_(self) -> str | None:
+        """A MyST ``{table}`` directive: the book numbers and captions it (Sphinx numfig)."""
+        if not self.caption:
+            return None
+        head, *body = self.rows
+
+        def cell(v: object) -> str:
+            # a "|" would end the cell; a line break would end the row
+            return " ".join(_fmt(v).split()).replace("|", "\\|")
+
+        lines = [f":::{{table}} {' '.join(self.caption.split())}"]
+        if self.label:
+            lines.append(f":name: {self.label}")
+        lines.append(":class: dt-table")
+        lines.append("")
+        lines.append("| " + " | ".join(cell(h) for h in head) + " |")
+        lines.append("|" + "|".join("---:" if body and all(_is_number(r[j]) for r in body)
+                                    else "---" for j in range(len(head))) + "|")
+        lines.extend("| " + " | ".join(cell(v) for v in row) + " |" for row in body)
+        lines.append(":::")
+        return "\n".join(lines)
 
     def _repr_html_(self) -> str:
         head, *body = self.rows
@@ -298,7 +324,7 @@ class Table:
 
 
 def table(rows: Sequence[Sequence[object]] | Mapping[str, Sequence[object]], *,
-          caption: str | None = None) -> Table:
+          caption: str | None = None, label: str | None = None) -> Table:
     """A displayable table from rows (first row = header) or a ``{column: values}`` mapping.
 
     Floats print with 4 significant digits, non-finite values as ``-``/``inf``; pass strings
@@ -309,14 +335,22 @@ def table(rows: Sequence[Sequence[object]] | Mapping[str, Sequence[object]], *,
     rows : sequence of sequences, or mapping
         Rows with the header first, or ``{column name: values}``.
     caption : str or None
-        Caption shown above the table.
+        Caption shown above the table (MyST; ``$...$`` typeset).
+    label : str or None
+        Target name such as ``"tab-decay"``: with a caption, the book numbers the table
+        ("Table 7.2") and ``{numref}`tab-decay``` refers to it.
 
     Returns
     -------
     Table
-        Renders as HTML in a notebook (``|`` and ``<`` escaped, ``$...$`` typeset) and as
-        aligned text with ``str``.
+        Renders as HTML in a notebook (``|`` and ``<`` escaped, ``$...$`` typeset), as a
+        numbered MyST table in the book (its Markdown rendering, when it has a caption) and
+        as aligned text with ``str``.
     """
+    if label is not None and not re.fullmatch(r"[A-Za-z][\w-]*", str(label)):
+        raise ParameterError(f"label must be a name such as 'tab-decay', got {label!r}")
+    if label is not None and not caption:
+        raise ParameterError("label needs a caption: the book numbers captioned tables only")
     if isinstance(rows, Mapping):
         cols = list(rows)
         n = {len(v) for v in rows.values()}
@@ -331,4 +365,4 @@ def table(rows: Sequence[Sequence[object]] | Mapping[str, Sequence[object]], *,
     for k, r in enumerate(data):
         if len(r) != len(data[0]):
             raise ValueError(f"row {k} has {len(r)} cells, the header has {len(data[0])}")
-    return Table(tuple(data), caption)
+    return Table(tuple(data), caption, label)

@@ -24,12 +24,10 @@ __all__ = [
     "check_bessel_gap_exp",
     "check_ell_matrix",
     "check_lemma_L",
-    "check_mu_max",
     "check_theorem1_certificate",
     "check_decay_rate",
     "check_cfl_number",
     "check_upwind_diffusion",
-    "check_critical_speed",
     "check_tau0_limit",
     "check_x_bound",
     "check_sector_condition",
@@ -49,15 +47,15 @@ def _order(N: int) -> int:
 
 # --- chapter 6: Legendre polynomials and the Bessel inequality --------------------------------
 
-def check_legendre_norm(k: int, answer: float) -> Feedback:
+def check_legendre_norm(answer: float, *, k: int) -> Feedback:
     """Squared norm ``||L_k||^2`` on ``[0, 1]`` (computed by Gauss quadrature).
 
     Parameters
     ----------
-    k
-        Degree of the shifted Legendre polynomial, ``>= 0``.
     answer
         The student's value of ``int_0^1 L_k(x)^2 dx``.
+    k
+        Degree of the shifted Legendre polynomial, ``>= 0``.
 
     Returns
     -------
@@ -71,15 +69,15 @@ def check_legendre_norm(k: int, answer: float) -> Feedback:
     return check_number(answer, expected, rtol=1e-9, name=f"||L_{k}||^2")
 
 
-def check_bessel_gap_exp(N: int, answer: float) -> Feedback:
+def check_bessel_gap_exp(answer: float, *, N: int) -> Feedback:
     """Bessel gap ``delta_N(e^x) = int e^{2x} - sum_k (2k+1) X_k^2`` (exact, via sympy).
 
     Parameters
     ----------
-    N
-        Projection order, ``>= 0``.
     answer
         The student's value of the gap.
+    N
+        Projection order, ``>= 0``.
 
     Returns
     -------
@@ -94,15 +92,15 @@ def check_bessel_gap_exp(N: int, answer: float) -> Feedback:
     return check_number(answer, expected, rtol=1e-6, name=f"delta_{N}(e^x)")
 
 
-def check_ell_matrix(N: int, answer) -> Feedback:
+def check_ell_matrix(answer, *, N: int) -> Feedback:
     """The derivative coefficients ``ell_{k,j}`` (row ``k`` = the differentiated polynomial).
 
     Parameters
     ----------
-    N
-        Order; the matrix is ``(N+1) x (N+1)``.
     answer
         The student's matrix.
+    N
+        Order; the matrix is ``(N+1) x (N+1)``.
 
     Returns
     -------
@@ -113,15 +111,15 @@ def check_ell_matrix(N: int, answer) -> Feedback:
     return check_matrix(answer, numeric.ell_matrix(_order(N)), rtol=1e-12)
 
 
-def check_lemma_L(N: int, answer, params: NormalizedParameters | None = None) -> Feedback:
+def check_lemma_L(answer, *, N: int, params: NormalizedParameters | None = None) -> Feedback:
     """The matrix ``L_N`` of the paper's Lemma 5 as derived (plus sign on ``gamma_t / 2``).
 
     Parameters
     ----------
-    N
-        Order.
     answer
         The student's ``L_N`` (``2(N+1) x 2(N+1)``).
+    N
+        Order.
     params
         Normalised parameters (``None``: the paper's).
 
@@ -137,39 +135,21 @@ def check_lemma_L(N: int, answer, params: NormalizedParameters | None = None) ->
 
 # --- chapter 7: Theorem 1 and Corollary 1 -----------------------------------------------------
 
-def check_mu_max(kp: float, answer: float, params: NormalizedParameters | None = None) -> Feedback:
-    """The neutral bound ``mu_max(kp)`` of the paper's Eq. (23).
-
-    Parameters
-    ----------
-    kp
-        Proportional gain.
-    answer
-        The student's ``mu_max``.
-    params
-        Normalised parameters (``None``: the paper's).
-
-    Returns
-    -------
-    Feedback
-    """
-    return check_number(answer, mu_max(_params(params), kp), rtol=1e-3, name="mu_max")
 
 
-def check_theorem1_certificate(N: int, kp: float, ki: float, P, S, R, Q,
+def check_theorem1_certificate(certificate, *, N: int, kp: float = 1e-3, ki: float = 10.0,
                                params: NormalizedParameters | None = None) -> Feedback:
     """Verify a Theorem 1 certificate ``(P_N, S, R, Q)`` with numpy eigenvalues.
 
     Parameters
     ----------
+    certificate
+        ``(P, S, R, Q)``, or an object with those attributes (what
+        :func:`drilltutor.theorem1.stability` returns): ``P_N`` symmetric, ``(2 + 2(N+1))``
+        square; ``S`` and ``R`` pairs ``(S_1, S_2)``, ``(R_1, R_2)`` of scalars; ``Q`` a
+        ``2 x 2`` symmetric matrix.
     N, kp, ki
         Order and PI gains.
-    P
-        ``P_N``, symmetric, ``(2 + 2(N+1))`` square.
-    S, R
-        Pairs ``(S_1, S_2)`` and ``(R_1, R_2)`` of scalars.
-    Q
-        ``2 x 2`` symmetric matrix.
     params
         Normalised parameters (``None``: the paper's).
 
@@ -177,10 +157,17 @@ def check_theorem1_certificate(N: int, kp: float, ki: float, P, S, R, Q,
     -------
     Feedback
         Right iff ``Theta_N < 0``, ``P_N + S_N > 0``, ``Gamma_0, Gamma_1 >= 0``, ``S > 0``,
-        ``R >= 0``, ``Q >= 0`` (the paper's Eqs. (11)-(12)).
+        ``R >= 0`` and ``Q > 0`` (the paper's Theorem 1 asks for ``Q`` positive definite).
     """
     from .. import theorem1 as t1
 
+    if all(hasattr(certificate, a) for a in "PSRQ"):
+        P, S, R, Q = certificate.P, certificate.S, certificate.R, certificate.Q
+    else:
+        try:
+            P, S, R, Q = certificate
+        except (TypeError, ValueError):
+            return Feedback(correct=False, message="give the certificate as (P, S, R, Q)")
     m = t1.build_matrices(_params(params), kp, ki, _order(N))
     P = np.asarray(P, dtype=float)
     Q = np.asarray(Q, dtype=float)
@@ -188,7 +175,11 @@ def check_theorem1_certificate(N: int, kp: float, ki: float, P, S, R, Q,
         return Feedback(correct=False,
                         message=f"P must be {m.n_Z} x {m.n_Z} and Q 2 x 2 at N = {N} "
                                 f"(got {P.shape} and {Q.shape})")
-    (s1, s2), (r1, r2) = (float(v) for v in S), (float(v) for v in R)
+    try:
+        (s1, s2), (r1, r2) = (float(v) for v in S), (float(v) for v in R)
+    except (TypeError, ValueError):
+        return Feedback(correct=False, message="S and R must each be a pair of two numbers "
+                                                "(multiply each entry, not the tuple)")
     return check_certificate({
         "Theta_N < 0": (t1.theta_N(m, P, s1, s2, r1, r2, Q), "<0"),
         "P_N + S_N > 0": (P + t1.S_N(m, s1, s2), ">0"),
@@ -196,20 +187,20 @@ def check_theorem1_certificate(N: int, kp: float, ki: float, P, S, R, Q,
         "Gamma_1 >= 0": (t1.gamma_extra(m, s1, s2, r1, r2, Q, 1.0), ">=0"),
         "S > 0": (np.diag([s1, s2]), ">0"),
         "R >= 0": (np.diag([r1, r2]), ">=0"),
-        "Q >= 0": (Q, ">=0"),
+        "Q > 0": (Q, ">0"),
     })
 
 
-def check_decay_rate(N: int, kp: float, ki: float, answer: float,
+def check_decay_rate(answer: float, *, N: int, kp: float = 1e-3, ki: float = 10.0,
                      params: NormalizedParameters | None = None) -> Feedback:
     """Largest decay rate certified by the rigorous Corollary 1 at order ``N``.
 
     Parameters
     ----------
-    N, kp, ki
-        Order and PI gains.
     answer
         The student's certified ``mu``.
+    N, kp, ki
+        Order and PI gains.
     params
         Normalised parameters (``None``: the paper's).
 
@@ -225,18 +216,18 @@ def check_decay_rate(N: int, kp: float, ki: float, answer: float,
 
 # --- chapter 8: stick-slip, the schemes and the critical speed --------------------------------
 
-def check_cfl_number(cells: int, dt: float, answer: float,
+def check_cfl_number(answer: float, *, cells: int, dt: float,
                      params: NormalizedParameters | None = None) -> Feedback:
     """CFL number ``nu = c dt / dx`` of the first-order scheme (``dx = 1 / cells``).
 
     Parameters
     ----------
+    answer
+        The student's ``nu``.
     cells
         Number of space cells.
     dt
         Time step.
-    answer
-        The student's ``nu``.
     params
         Normalised parameters giving the wave speed ``c`` (``None``: Table III).
 
@@ -248,18 +239,18 @@ def check_cfl_number(cells: int, dt: float, answer: float,
     return check_number(answer, nu, rtol=1e-3, name="CFL number")
 
 
-def check_upwind_diffusion(cells: int, nu: float, answer: float,
+def check_upwind_diffusion(answer: float, *, cells: int, nu: float,
                            params: NormalizedParameters | None = None) -> Feedback:
     """Numerical diffusion ``c dx (1 - nu) / 2`` added by upwinding (modified equation).
 
     Parameters
     ----------
+    answer
+        The student's diffusion coefficient.
     cells
         Number of space cells, ``dx = 1 / cells``.
     nu
         CFL number in ``(0, 1]``.
-    answer
-        The student's diffusion coefficient.
     params
         Normalised parameters (``None``: the paper's).
 
@@ -271,40 +262,20 @@ def check_upwind_diffusion(cells: int, nu: float, answer: float,
     return check_number(answer, expected, rtol=1e-3, name="numerical diffusion")
 
 
-def check_critical_speed(kp: float, ki: float, answer: float, rtol: float = 2e-2) -> Feedback:
-    """Critical reference speed ``Omega0*`` where the equilibrium loses linear stability.
-
-    Parameters
-    ----------
-    kp, ki
-        PI gains.
-    answer
-        The student's ``Omega0*`` [rad/s].
-    rtol
-        Relative tolerance.
-
-    Returns
-    -------
-    Feedback
-    """
-    from ..hopf import critical_omega0
-
-    expected = critical_omega0(kp, ki).omega0_critical
-    return check_number(answer, expected, rtol=rtol, name="Omega0* [rad/s]")
 
 
 # --- chapters 9 and 10: Theorem 2 and the design ----------------------------------------------
 
-def check_tau0_limit(kp: float, answer: float,
+def check_tau0_limit(answer: float, *, kp: float = 1e-3,
                      params: NormalizedParameters | None = None) -> Feedback:
     """Upper limit of ``tau0`` in Theorem 2: ``2 mu_max(kp)`` (Corollary 2's remark).
 
     Parameters
     ----------
-    kp
-        Proportional gain.
     answer
         The student's limit.
+    kp
+        Proportional gain.
     params
         Normalised parameters (``None``: the paper's).
 
@@ -315,15 +286,15 @@ def check_tau0_limit(kp: float, answer: float,
     return check_number(answer, 2.0 * mu_max(_params(params), kp), rtol=1e-3, name="2 mu_max")
 
 
-def check_x_bound(v_max: float, eps1: float, answer: float) -> Feedback:
+def check_x_bound(answer: float, *, v_max: float, eps1: float) -> Feedback:
     """``X_bound = sqrt(V_max / eps_1)`` of Theorem 2.
 
     Parameters
     ----------
-    v_max, eps1
-        Level of the invariant set and the lower constant of ``V``, both ``> 0``.
     answer
         The student's ``X_bound``.
+    v_max, eps1
+        Level of the invariant set and the lower constant of ``V``, both ``> 0``.
 
     Returns
     -------
@@ -337,12 +308,14 @@ def check_x_bound(v_max: float, eps1: float, answer: float) -> Feedback:
 _CONDITIONS = ("upper", "lower", "sign", "stick_minus", "stick_plus")
 
 
-def check_sector_condition(theta: float, torque: float, condition: str, answer: bool,
+def check_sector_condition(answer: bool, *, theta: float, torque: float, condition: str,
                            params: NormalizedParameters | None = None) -> Feedback:
     """Does one sector condition hold at the state ``(theta, T)``?
 
     Parameters
     ----------
+    answer
+        The student's ``True`` (holds) or ``False``.
     theta
         Bit speed ``z1`` [rad/s].
     torque
@@ -350,8 +323,6 @@ def check_sector_condition(theta: float, torque: float, condition: str, answer: 
     condition
         ``"upper"`` (``T^2 <= Tmax^2``), ``"lower"`` (``Tmin^2 <= T^2``), ``"sign"``
         (``theta T >= 0``), ``"stick_minus"`` / ``"stick_plus"`` (``theta (T -/+ Tmin) >= 0``).
-    answer
-        The student's ``True`` (holds) or ``False``.
     params
         Normalised parameters (``None``: the paper's).
 
@@ -377,7 +348,7 @@ def check_sector_condition(theta: float, torque: float, condition: str, answer: 
                             f"{'holds' if holds else 'fails'}")
 
 
-def check_kp_delay_bound(answer: float, params: NormalizedParameters | None = None) -> Feedback:
+def check_kp_delay_bound(answer: float, *, params: NormalizedParameters | None = None) -> Feedback:
     """The delay-robust limit on ``kp`` of the paper's Section IV-C (``kp <= g~``).
 
     Parameters

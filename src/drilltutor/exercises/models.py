@@ -66,7 +66,7 @@ def friction_slope(omega0: float, friction: FrictionParameters | None = None) ->
     return float(FrictionLaw(_friction(friction)).dT(w))
 
 
-def check_friction_slope(answer: float, omega0: float = 5.0,
+def check_friction_slope(answer: float, *, omega0: float = 5.0,
                          friction: FrictionParameters | None = None) -> Feedback:
     """Slope ``T'(Omega0)`` of the friction law (chapter 1, Eq. (eq-friction-slope)).
 
@@ -87,7 +87,7 @@ def check_friction_slope(answer: float, omega0: float = 5.0,
                         name="T'(Omega0)", unit="N m s/rad")
 
 
-def check_coulomb_speed(answer: float, percent: float = 1.0,
+def check_coulomb_speed(answer: float, *, percent: float = 1.0,
                         friction: FrictionParameters | None = None) -> Feedback:
     """Speed above which ``T_nl`` is within ``percent`` % of ``T_min`` (chapter 1).
 
@@ -125,7 +125,7 @@ def check_coulomb_speed(answer: float, percent: float = 1.0,
     return check_number(answer, expected, rtol=1e-2, name="theta", unit="rad/s")
 
 
-def check_physical_kp(answer: float, kp: float = 1e-3,
+def check_physical_kp(answer: float, *, kp: float = 1e-3,
                       params: NormalizedParameters | None = None) -> Feedback:
     """Physical proportional gain ``K_p = k_p / u_scale`` (chapter 2).
 
@@ -164,7 +164,7 @@ def _lumped_critical(kp: float, ki: float) -> float:
     return brentq(lambda w: stability_margin(Kp, Ki, w), grid[k], grid[k + 1], xtol=1e-10)
 
 
-def check_lumped_critical_speed(answer: float, kp: float = 1e-3, ki: float = 10.0) -> Feedback:
+def check_lumped_critical_speed(answer: float, *, kp: float = 1e-3, ki: float = 10.0) -> Feedback:
     """Set point below which the lumped equilibrium is linearly unstable (chapter 2).
 
     Parameters
@@ -182,7 +182,7 @@ def check_lumped_critical_speed(answer: float, kp: float = 1e-3, ki: float = 10.
                         name="critical Omega0", unit="rad/s")
 
 
-def check_travel_time(answer: float, params: NormalizedParameters | None = None) -> Feedback:
+def check_travel_time(answer: float, *, params: NormalizedParameters | None = None) -> Feedback:
     """Time ``L / c_t = 1 / c`` a twist needs from the table to the bit (chapter 3).
 
     Parameters
@@ -199,7 +199,7 @@ def check_travel_time(answer: float, params: NormalizedParameters | None = None)
     return check_number(answer, 1.0 / _params(params).c, rtol=1e-2, name="travel time", unit="s")
 
 
-def check_equilibrium_twist(answer: float, omega0: float = 5.0, ki: float = 10.0,
+def check_equilibrium_twist(answer: float, *, omega0: float = 5.0, ki: float = 10.0,
                             params: NormalizedParameters | None = None) -> Feedback:
     """Total twist ``int_0^1 phi_x^inf dx`` of the pipe at equilibrium (chapter 3, Lemma 1).
 
@@ -226,7 +226,8 @@ def check_equilibrium_twist(answer: float, omega0: float = 5.0, ki: float = 10.0
     return check_number(answer, expected, rtol=1e-2, name="total twist", unit="rad")
 
 
-def check_resonance_spacing(answer: float, params: NormalizedParameters | None = None) -> Feedback:
+def check_resonance_spacing(answer: float, *,
+                            params: NormalizedParameters | None = None) -> Feedback:
     """Asymptotic spacing ``pi c`` of the resonances of ``H_DPM`` (chapter 4).
 
     Parameters
@@ -244,7 +245,7 @@ def check_resonance_spacing(answer: float, params: NormalizedParameters | None =
                         name="resonance spacing", unit="rad/s")
 
 
-def check_first_resonance(answer: float, convention: str = "paper") -> Feedback:
+def check_first_resonance(answer: float, *, convention: str = "paper") -> Feedback:
     """First resonance of ``H_DPM`` for a normalisation convention (chapter 4).
 
     Parameters
@@ -266,7 +267,7 @@ def check_first_resonance(answer: float, convention: str = "paper") -> Feedback:
     return check_number(answer, expected, rtol=1e-2, name="first resonance", unit="rad/s")
 
 
-def check_mu_max(answer: float, kp: float = 1e-3,
+def check_mu_max(answer: float, *, kp: float = 1e-3,
                  params: NormalizedParameters | None = None) -> Feedback:
     """The neutral decay rate ``mu_max`` of the paper's Eq. (23) (chapter 5).
 
@@ -323,7 +324,7 @@ def _critical_omega0(kp: float, ki: float) -> float:
     return float(critical_omega0(kp, ki).omega0_critical)
 
 
-def check_critical_omega0(answer: float, kp: float = 1e-3, ki: float = 10.0) -> Feedback:
+def check_critical_omega0(answer: float, *, kp: float = 1e-3, ki: float = 10.0) -> Feedback:
     """Set point below which the equilibrium of the distributed loop is linearly unstable
     (chapter 5).
 

@@ -18,6 +18,7 @@ __all__ = [
     "hierarchy_figure",
     "kpki_figure",
     "energy_figure",
+    "decay_energy_figure",
     "certificate_figure",
 ]
 
@@ -299,3 +300,8 @@ def certificate_figure(cert, *, mu: float | None = None, mu_max: float | None = 
     ax.set_ylabel("|eigenvalue| [-]")
     legend_outside(fig)
     return fig
+
+
+#: :func:`energy_figure` under the name ``drilltutor.plots`` exports it by (the models' energy
+#: figure has the short name there).
+decay_energy_figure = energy_figure
