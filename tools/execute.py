@@ -4,7 +4,8 @@
     .venv/bin/python tools/execute.py --all
 
 Like ``jupyter execute --inplace`` (nbclient, the notebook's folder as working directory,
-widget state stored), and in addition every Markdown cell's ``{eval}`expr``` inline
+widget state stored), and in addition: every captioned figure gets its Markdown twin for
+JupyterLab (:func:`sync_figure_twins`); every Markdown cell's ``{eval}`expr``` inline
 expressions are evaluated in the kernel at that cell's place in the run -- what JupyterLab
 with jupyterlab-myst does when it runs a Markdown cell -- and stored in the cell's
 ``metadata.user_expressions`` (see ``drilltutor.inline``).
@@ -83,8 +84,31 @@ def strip_live_views(nb) -> None:
     nb.metadata.pop("widgets", None)
 
 
+TWIN_TAGS = ["figure-twin", "remove-cell"]
+
+
+def sync_figure_twins(nb) -> None:
+    """After every code cell whose figure has a caption (myst-nb's ``mystnb.figure``
+    metadata), a Markdown twin tagged ``figure-twin`` and ``remove-cell``: a ``{figure}``
+    without image, so that JupyterLab (jupyterlab-myst) shows the caption and numbers the
+    figure for ``{numref}``; the book drops the twin and captions the output itself.
+    """
+    cells = [c for c in nb.cells if "figure-twin" not in c.metadata.get("tags", [])]
+    out = []
+    for cell in cells:
+        out.append(cell)
+        fig = (cell.metadata.get("mystnb") or {}).get("figure") or {}
+        if cell.cell_type == "code" and fig.get("caption"):
+            lines = [":::{figure}"] + ([f":label: {fig['name']}"] if fig.get("name") else [])
+            twin = nbformat.v4.new_markdown_cell("\n".join([*lines, fig["caption"], ":::"]))
+            twin.metadata["tags"] = list(TWIN_TAGS)
+            out.append(twin)
+    nb.cells = out
+
+
 def execute(path: Path, timeout: int = 1800) -> float:
     nb = nbformat.read(path, as_version=4)
+    sync_figure_twins(nb)
     nb.metadata["kernelspec"] = KERNELSPEC
     t0 = time.perf_counter()
     InlineClient(nb, path, timeout=timeout, kernel_name="python3",

@@ -12,6 +12,7 @@ below is the one list of them).
 from __future__ import annotations
 
 from importlib import import_module
+from importlib.util import find_spec
 from typing import Any
 
 #: factory name -> module of this package that defines it (the one list of the explorers)
@@ -29,7 +30,8 @@ EXPLORERS = {
     "rig_explorer": "_rig",                  # chapter 11
 }
 
-__all__ = sorted(EXPLORERS)
+# the factories whose module is present (every one, once each chapter has its explorer)
+__all__ = sorted(n for n, m in EXPLORERS.items() if find_spec(f"{__name__}.{m}") is not None)
 
 
 def __getattr__(name: str) -> Any:

@@ -1,0 +1,85 @@
+"""Response time of every chapter's explorer with a kernel (issue 16's targets).
+
+    .venv/bin/python benchmarks/bench_explorers.py [--repeat 3] [--only lumped_explorer]
+
+For each explorer of ``drilltutor.explorers``: the time of a live answer at the defaults moved
+off the precomputed grid (uncached, what a reader waits for after moving a control), the best
+and median of ``--repeat`` such answers (each at a fresh value), the same at the explorer's
+heaviest setting (``HEAVIEST`` below), and the CPU time of the process over the row.  The first
+answer of a process also pays one-off costs (numba compilation, imports): it is reported apart
+as "first".  Targets: 1 s at the defaults (0.5 s for a simulation), the heaviest setting
+busy-but-responsive (no target: the explorer shows "computing…").
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import time
+
+from drilltutor.explorers import available
+
+#: per explorer, the heaviest setting a reader can choose (beyond the defaults)
+HEAVIEST = {
+    "lumped_explorer": {"omega0": 25.0, "kp": 1e-4},
+    "distributed_explorer": {"cells": 320},
+    "theorem1_explorer": {"N": 5},
+    "practical_explorer": {"N": 5},
+    "design_explorer": {"kp": 1e-2},
+    "stick_slip_explorer": {"omega0": 2.0},
+    "legendre_explorer": {"N": 40},
+}
+#: explorers whose compute is a simulation (target 0.5 s instead of 1 s)
+SIMULATIONS = {"lumped_explorer", "distributed_explorer", "stick_slip_explorer"}
+
+
+def _nudged(ex, k: int, base: dict) -> dict:
+    """The values ``base`` with every slider moved off the grid by a small, distinct step."""
+    from drilltutor.explorer import Slider
+
+    out = dict(base)
+    for c in ex.controls:
+        if isinstance(c, Slider) and not c.integer and c.name not in base:
+            span = c.hi - c.lo
+            v = ex.defaults()[c.name] * (1 + 0.013 * (k + 1)) if c.log \
+                else ex.defaults()[c.name] + 0.0071 * (k + 1) * span
+            out[c.name] = min(max(v, c.lo), c.hi)
+    return out
+
+
+def _times(ex, repeat: int, base: dict) -> list[float]:
+    return [ex.respond(**_nudged(ex, k, base)).seconds for k in range(repeat)]
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--only", default=None)
+    args = ap.parse_args()
+    load = os.getloadavg()
+    print(f"cores {os.cpu_count()}, load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
+    head = ("explorer", "first [s]", "defaults best [s]", "median [s]", "target [s]",
+            "heaviest", "heaviest best [s]", "cpu [s]")
+    rows = []
+    for name, factory in available().items():
+        if args.only and name != args.only:
+            continue
+        c0 = time.process_time()
+        ex = factory()
+        first = ex.respond(**_nudged(ex, 99, {})).seconds
+        d = _times(ex, args.repeat, {})
+        heavy = HEAVIEST.get(name, {})
+        h = _times(ex, max(1, args.repeat // 2), heavy) if heavy else []
+        rows.append((name, f"{first:.3f}", f"{min(d):.3f}", f"{statistics.median(d):.3f}",
+                     "0.5" if name in SIMULATIONS else "1.0",
+                     ", ".join(f"{k}={v:g}" for k, v in heavy.items()) or "-",
+                     f"{min(h):.3f}" if h else "-", f"{time.process_time() - c0:.2f}"))
+    widths = [max(len(str(r[i])) for r in (head, *rows)) for i in range(len(head))]
+    for r in (head, *rows):
+        print("  ".join(str(v).ljust(w) for v, w in zip(r, widths, strict=True)))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
