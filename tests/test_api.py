@@ -68,24 +68,13 @@ def _init_tree() -> ast.Module:
 
 
 def test_reexports_are_explicit():
-    """Every eager name is a ``from .x import name as name``; the deferred ones are listed
-    for type checkers under ``TYPE_CHECKING``."""
-    tree = _init_tree()
-    eager: set[str] = set()
-    checking: dict[str, str] = {}
-    for node in tree.body:
-        if isinstance(node, ast.ImportFrom) and node.level == 1:
+    """Every public name is a ``from .x import name as name`` of the stub ``__init__.pyi``."""
+    stub = ast.parse((INIT.parent / "__init__.pyi").read_text(encoding="utf-8"))
+    for node in stub.body:
+        if isinstance(node, ast.ImportFrom):
+            assert node.level == 1
             for a in node.names:
                 assert a.asname == a.name, f"use 'from .{node.module} import {a.name} as {a.name}'"
-                eager.add(a.name)
-        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
-            for sub in node.body:
-                assert isinstance(sub, ast.ImportFrom)
-                for a in sub.names:
-                    assert a.asname == a.name
-                    checking[a.name] = sub.module
-    assert set(drilltutor.__all__) == eager | set(checking)
-    assert checking == drilltutor._DEFERRED
 
 
 FOUNDATION = {"errors", "limits", "operating", "paper", "parallel", "parameters", "validate"}
@@ -97,14 +86,14 @@ def test_import_drilltutor_loads_only_the_foundation():
     loaded = {m.split(".")[1] for m in _imported_modules("import drilltutor")
               if m.startswith("drilltutor.")}
     assert loaded <= FOUNDATION, sorted(loaded - FOUNDATION)
-    assert set(drilltutor._DEFERRED.values()).isdisjoint(FOUNDATION)
+    assert set(drilltutor._EAGER) <= FOUNDATION
 
 
-@pytest.mark.parametrize("name", sorted(drilltutor._DEFERRED))
-def test_deferred_names_are_the_modules_objects(name):
+@pytest.mark.parametrize("name", sorted(drilltutor._NAMES))
+def test_public_names_are_the_modules_objects(name):
     import importlib
 
-    module = importlib.import_module(f"drilltutor.{drilltutor._DEFERRED[name]}")
+    module = importlib.import_module(f"drilltutor.{drilltutor._NAMES[name]}")
     assert getattr(drilltutor, name) is getattr(module, name)
 
 
@@ -142,3 +131,18 @@ def test_every_name_a_notebook_imports_exists(notebook, module, name):
 @pytest.mark.parametrize("name", experiments.__all__)
 def test_experiments_api_resolves(name):
     assert getattr(experiments, name) is not None
+
+
+def test_the_stub_is_the_one_list_of_public_names():
+    stub = ast.parse((INIT.parent / "__init__.pyi").read_text(encoding="utf-8"))
+    listed = [a.asname or a.name for node in stub.body if isinstance(node, ast.ImportFrom)
+              for a in node.names]
+    assert listed == drilltutor.__all__
+    # __init__.py itself names no public object: one list, not two kept in step by hand
+    source = INIT.read_text(encoding="utf-8")
+    for name in listed:
+        assert f'"{name}"' not in source and f" {name} as " not in source, name
+    for name in listed:  # each is documented where it is defined
+        obj = getattr(drilltutor, name)
+        if callable(obj):
+            assert (obj.__doc__ or "").strip(), name

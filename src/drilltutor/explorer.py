@@ -70,7 +70,7 @@ def plot_layout(xtitle: str, ytitle: str, **extra: Any) -> dict[str, Any]:
         "legend": _LEGEND_BELOW, "showlegend": True, "template": None,
         "plot_bgcolor": "white",
     }
-    base.update(extra)
+    base.update(**extra)
     return base
 
 
