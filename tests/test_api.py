@@ -146,3 +146,16 @@ def test_the_stub_is_the_one_list_of_public_names():
         obj = getattr(drilltutor, name)
         if callable(obj):
             assert (obj.__doc__ or "").strip(), name
+
+
+#: where the chapters import from: the package and a few public sub-packages (issue 19)
+NOTEBOOK_PATHS = {"drilltutor", "drilltutor.plots", "drilltutor.exercises", "drilltutor.legendre",
+                  "drilltutor.experiments", "drilltutor.explorers", "drilltutor.widgets",
+                  "drilltutor.sharp"}
+
+
+def test_notebooks_import_from_a_few_public_places():
+    used = {(nb, module) for nb, module, _ in _notebook_imports()}
+    outside = sorted(f"{nb}: {module}" for nb, module in used if module not in NOTEBOOK_PATHS)
+    assert not outside, outside
+    assert len(NOTEBOOK_PATHS) <= 8
