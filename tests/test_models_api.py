@@ -187,8 +187,9 @@ def test_diverging_run_is_marked_not_raised(scheme):
     ok = np.isfinite(r.z1)
     assert ok[0] and not ok[-1]
     t_last = r.t[ok][-1]
-    # the record before the bound was crossed is inside the bound; the crossing is one step on
-    assert np.max(np.abs(r.z1[ok])) <= DIVERGENCE_BOUND
+    # the record before the bound was crossed is inside the bound (relative to the state's
+    # scale, here max(1, Omega0) for z1); the crossing is one step on
+    assert np.max(np.abs(r.z1[ok] - r.omega0)) <= DIVERGENCE_BOUND * max(1.0, r.omega0)
     assert t_last < r.diverged_at <= t_last + r.dt * (1 + 1e-9)
     s = r.limit_cycle_stats()
     assert s.window_end == pytest.approx(t_last)

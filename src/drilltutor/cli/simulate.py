@@ -45,7 +45,7 @@ def _table(r, stats: dict, args: argparse.Namespace) -> list[list]:
     table.append(["model / scheme", f"{model} / {r.scheme}"])
     table.append(["cells / dt [s]", f"{r.cells} / {r.dt:.4g}"])
     if r.diverged:
-        table.append(["DIVERGED at t [s]", f"{r.diverged_at:.4g} (|z1| or |z2| > 1e6)"])
+        table.append(["DIVERGED at t [s]", f"{r.diverged_at:.4g} (|z - z_inf| > 1e6 x its scale)"])
     return table
 
 

@@ -59,7 +59,8 @@ def available() -> bool:
 def _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf, wflat,
                 c, ints, R, ev_t, ev_k, ev_n):  # fmt: skip
     """Advance member ``i`` from ``kdone[i]`` to step ``ints[0]`` (or until its event buffer
-    is nearly full).  ``cst[:, i] = (m_r1 x3, m_r3 x3, kcon x3, Omega0, T0, zinf1, zinf2)``;
+    is nearly full).  ``cst[:, i] = (m_r1 x3, m_r3 x3, kcon x3, Omega0, T0, zinf1, zinf2,
+    bound1, bound2)`` (the divergence bounds on ``|z - z_inf|``);
     ``M = (dt, a, kap)``; ``ints = (k1, n_steps, every, nsub, linear)``.  Touches only row
     ``i`` of the arrays it writes, so members may run on different threads."""
     n1 = U.shape[2]
@@ -127,7 +128,7 @@ def _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf,
         v[1, n] = wf
         v[0, n] = 2.0 * z1f - wf
         u, v = v, u
-        if not (abs(z1f) <= DIVERGENCE_BOUND and abs(z2f) <= DIVERGENCE_BOUND):
+        if not (abs(z1f - cst[11, i]) <= cst[13, i] and abs(z2f - cst[12, i]) <= cst[14, i]):
             alive[i] = False  # (NaN compares False: a NaN member stops here too)
             div_t[i] = k * dt
             break
@@ -297,8 +298,9 @@ class KernelStepper:
         # a single run stays serial: no thread launch for one member
         self.use_parallel = problem.B >= 2 and threads() > 1
         self.cst = np.ascontiguousarray(
-            np.vstack([ts.m_r1, ts.m_r3, ts.kcon, problem.om, problem.T0, problem.zinf.T])
-        )
+            np.vstack([ts.m_r1, ts.m_r3, ts.kcon, problem.om, problem.T0, problem.zinf.T,
+                       np.full((2, problem.B), DIVERGENCE_BOUND)])  # fmt: skip
+        )  # rows 13, 14: the divergence bounds on |z - z_inf| (the state's, in advance)
         self.M = np.array([problem.dt, ts.a, ts.kap])
         self.nsub = ts.nsub
         self.ev_t = np.zeros((problem.B, EVENT_CAPACITY))
@@ -339,6 +341,8 @@ class KernelStepper:
     def advance(self, state: State, k1: int, rec: Records) -> None:
         """Steps up to ``k1``; drains the event buffers between kernel calls (bounded)."""
         pb = self.pb
+        if state.zbound is not None:
+            self.cst[13:15] = state.zbound.T
         ints = np.array([k1, pb.n_steps, rec.every, self.nsub, int(pb.model.linear)])
         c = pb.bit.as_tuple()
         k0 = int(state.k.max())

@@ -76,6 +76,9 @@ class State:
     alive: NDArray[np.bool_]  # not diverged
     diverged_at: NDArray[np.float64]  # NaN while alive
     events: list[list[tuple[float, str]]] = field(default_factory=list)
+    #: (B, 2) the largest ``|z1 - z1_inf|``, ``|z2 - z2_inf|`` still counted as bounded
+    #: (:func:`divergence_scale`); infinite unless set
+    zbound: NDArray[np.float64] | None = None
 
 
 @dataclass(eq=False)
@@ -192,6 +195,7 @@ def initial_state(problem: Problem, ics: list[InitialCondition]) -> State:
         U[i, 1] = pt - p.c * px
         z[i] = zi
     z1, z2 = z[:, 0].copy(), z[:, 1].copy()
+    zbound = divergence_scale(problem.zinf, z)
     U[:, 1, 0] = problem.top_outgoing(U[:, 0, 0], z2)
     U[:, 0, n] = 2.0 * z1 - U[:, 1, n]
     return State(
@@ -205,7 +209,30 @@ def initial_state(problem: Problem, ics: list[InitialCondition]) -> State:
         alive=np.ones(B, dtype=bool),
         diverged_at=np.full(B, np.nan),
         events=[[] for _ in range(B)],
+        zbound=zbound,
     )
+
+
+def divergence_scale(zinf: NDArray, z0: NDArray) -> NDArray[np.float64]:
+    """The divergence bound of each member on ``|z - z_inf|``, component by component.
+
+    :data:`DIVERGENCE_BOUND` times the state's own scale ``max(1, |z_inf|, |z(0) - z_inf|)``:
+    the integral state ``z2_inf = (phi_x(0) - g Omega0) / ki`` is about ``1.7e6`` at
+    ``ki = 1e-5``, so an absolute bound would call the equilibrium itself diverged (and a
+    start far from it would be diverged at ``t = 0``).
+
+    Parameters
+    ----------
+    zinf, z0 : ndarray, shape (B, 2)
+        The equilibrium's ``(z1, z2)`` (0 without one) and the initial ``(z1, z2)``.
+
+    Returns
+    -------
+    ndarray, shape (B, 2)
+        The bounds (a NaN start gives a NaN bound: that member is diverged at once).
+    """
+    scale = np.maximum(np.maximum(1.0, np.abs(zinf)), np.abs(np.asarray(z0) - zinf))
+    return DIVERGENCE_BOUND * scale
 
 
 def record(
@@ -239,12 +266,16 @@ def record(
     rec.n_rec = max(rec.n_rec, j + 1)
 
 
-def check_divergence(state: State, t: float) -> None:
-    """Mark members whose ``|z1|`` or ``|z2|`` left :data:`DIVERGENCE_BOUND` at time ``t``."""
-    inside = np.abs(state.z1).max() <= DIVERGENCE_BOUND
-    if inside and np.abs(state.z2).max() <= DIVERGENCE_BOUND:
-        return  # the common case: every member inside the bound (NaN compares False)
-    ok = (np.abs(state.z1) <= DIVERGENCE_BOUND) & (np.abs(state.z2) <= DIVERGENCE_BOUND)
+def check_divergence(state: State, t: float, zinf: NDArray | None = None) -> None:
+    """Mark members whose ``|z1 - z1_inf|`` or ``|z2 - z2_inf|`` left ``state.zbound``
+    (:func:`divergence_scale`) at time ``t`` (``zinf``: the problem's, default 0)."""
+    zb = state.zbound if state.zbound is not None else np.full((state.z1.size, 2), np.inf)
+    d1, d2 = np.abs(state.z1), np.abs(state.z2)
+    if zinf is not None:
+        d1, d2 = np.abs(state.z1 - zinf[:, 0]), np.abs(state.z2 - zinf[:, 1])
+    ok = (d1 <= zb[:, 0]) & (d2 <= zb[:, 1])  # (NaN compares False)
+    if ok.all():
+        return  # the common case: every member inside the bound
     bad = state.alive & ~ok
     if bad.any():
         state.alive &= ~bad
@@ -260,7 +291,7 @@ def advance_steps(
     for k in range(int(state.k.min()) + 1, k1 + 1):
         step(state, k)
         t = k * problem.dt
-        check_divergence(state, t)
+        check_divergence(state, t, problem.zinf)
         j = rec.slot(k, problem.n_steps)
         if j >= 0:
             record(problem, state, rec, j, t, stuck(state), None if field is None else field())

@@ -22,8 +22,9 @@ __all__ = [
     "physical_energy",
 ]
 
-#: A run is marked diverged at the first step where ``|z1|`` or ``|z2|`` exceeds this bound
-#: (or is not finite); the bit speed of the paper's examples stays below 100.
+#: A run is marked diverged at the first step where ``|z1 - z1_inf|`` or ``|z2 - z2_inf|``
+#: exceeds this bound times the state's scale ``max(1, |z_inf|, |z(0) - z_inf|)`` (or is
+#: not finite); the bit speed of the paper's examples stays below 100.
 DIVERGENCE_BOUND = 1e6
 
 
@@ -109,7 +110,8 @@ class SimulationResult:
     params, eq
         The normalised parameters and the equilibrium (``None`` if ``ki = 0``).
     diverged, diverged_at
-        Whether the run left the bound :data:`DIVERGENCE_BOUND` on ``|z1|``, ``|z2|``, and
+        Whether the run left the bound :data:`DIVERGENCE_BOUND` (relative to the state's
+        scale) on ``|z1 - z1_inf|``, ``|z2 - z2_inf|``, and
         the time of the step at which it did (``None`` otherwise);
         the series are NaN after that time.
     """
