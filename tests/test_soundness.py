@@ -62,3 +62,77 @@ def test_unstable_loop_still_diverges(scheme, ki):
     r = simulate(OperatingPoint(ki=ki), ic="perturbed", model=TorsionalModel(P, linear=True),
                  scheme=scheme, t_end=t_end)  # fmt: skip
     assert r.diverged and 0.0 < r.diverged_at <= t_end
+
+
+# ---- item 1: the certificate methods refuse outside the assumptions of their proofs ----
+
+from drilltutor import sharp  # noqa: E402
+from drilltutor.errors import AssumptionError, DrilltutorError  # noqa: E402
+from drilltutor.parameters import FrictionParameters, PhysicalParameters  # noqa: E402
+
+#: velocity strengthening: the law increases from mu_sb = 0.5 to mu_cb = 0.8 (the audit's)
+INCREASING = normalize(PhysicalParameters(friction=FrictionParameters(mu_cb=0.8, mu_sb=0.5)))
+PT5 = OperatingPoint(omega0=5.0)
+
+
+@pytest.mark.parametrize("method", ["modes", "shifted", "lure", "slope", "nested"])
+def test_shape_methods_refuse_an_increasing_friction_law(method):
+    with pytest.raises(AssumptionError, match="mu_sb >= mu_cb") as e:
+        sharp.run_method(method, 3, PT5, params=INCREASING)
+    assert isinstance(e.value, DrilltutorError) and "\n" not in str(e.value)
+    assert "'stick'" in str(e.value)
+
+
+def test_shape_check_guards_the_solver_entry_too():
+    from drilltutor.practical import build_practical
+
+    pm = build_practical(INCREASING, PT5.kp, PT5.ki, 2, PT5.omega0)
+    with pytest.raises(AssumptionError):
+        sharp.solve_modes(pm, 0.01, sharp.ModeOptions())
+
+
+def test_compare_methods_refuses_before_any_work():
+    with pytest.raises(AssumptionError, match="'modes'"):
+        sharp.compare_methods(3, PT5, params=INCREASING, methods=("stick", "modes"))
+
+
+def test_stick_still_answers_and_best_bound_falls_back_to_it():
+    r = sharp.bound_stick(3, PT5, params=INCREASING)
+    assert r.verdict in ("feasible", "infeasible", "inconclusive")
+    b = sharp.best_bound(3, PT5, params=INCREASING)
+    assert [t.method for t in b.tried] == ["stick"]
+    assert b.method in ("stick", "none")
+
+
+def test_a_constant_law_is_inside_the_assumptions():
+    from drilltutor.sharp._modes import friction_shape_violation
+
+    assert friction_shape_violation(FrictionParameters()) is None
+    assert friction_shape_violation(FrictionParameters(mu_cb=0.6, mu_sb=0.6)) is None
+    assert friction_shape_violation(FrictionParameters(mu_cb=0.8, mu_sb=0.5)) is not None
+
+
+@pytest.mark.parametrize("backend", ["numpy", "numba"])
+def test_increasing_law_from_a_large_start_converges_like_the_paper_scheme(backend):
+    """The Heun predictor of a large start overshoots past theta = 0; the exponential
+    continuation of an increasing law there turned the friction round and the Filippov
+    scheme accepted a step away from zero (diverged at t = 2.8 s; the paper's scheme,
+    which never evaluates the law off its branch, converges)."""
+    from drilltutor.models import Perturbed
+
+    model = TorsionalModel(INCREASING)
+    runs = [simulate(PT5, ic=Perturbed(100.0), model=model, scheme=s, t_end=60.0)
+            for s in (Filippov(cells=40, backend=backend), FirstOrder(cells=40))]
+    for r in runs:
+        assert not r.diverged and np.all(np.isfinite(r.z1))
+        assert abs(r.z1[-1] - 5.0) < 0.1
+
+
+def test_decreasing_law_continuation_is_unchanged():
+    from drilltutor.friction import EXP_CAP, slip_magnitude
+
+    # the paper's law keeps its smooth continuation (bitwise: results unchanged)
+    v = slip_magnitude(-1.0, 1.0, 15145.0, 0.5, 0.3, 0.9)
+    assert v == 15145.0 * (0.5 + 0.3 * np.exp(min(0.9, EXP_CAP)))
+    # an increasing law is continued by its value at theta = 0: never below mu_sb T_sb
+    assert slip_magnitude(-50.0, 1.0, 1.0, 0.8, -0.3, 0.9) == pytest.approx(0.5)

@@ -16,6 +16,7 @@ __all__ = [
     "ParameterTypeError",
     "ResourceLimitError",
     "SolverError",
+    "AssumptionError",
 ]
 
 
@@ -40,3 +41,9 @@ class ResourceLimitError(DrilltutorError, ValueError):
 
 class SolverError(DrilltutorError, RuntimeError):
     """The SDP solver failed in a way that is not a verdict (for example not installed)."""
+
+
+class AssumptionError(ParameterError):
+    """The data lie outside the assumptions of the proof a method relies on (for example a
+    certificate that uses the facts of a decreasing, convex friction law asked for a law
+    that increases); the message names the assumption and a method that still applies."""

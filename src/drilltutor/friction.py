@@ -63,9 +63,15 @@ def slip_magnitude(
     Returns
     -------
     float
-        ``|T_nl|`` continued along the branch.
+        ``|T_nl|`` continued along the branch.  A law that increases (``dmu < 0``) is
+        continued by its value at ``theta = 0`` instead: its exponential continuation turns
+        the friction round (``mu_cb + dmu e^{+...} < 0``) and an overshooting trial step
+        then pushes the bit away from zero, where a scheme accepts it (a false divergence).
     """
-    return T_sb * (mu_cb + dmu * math.exp(min(-gamma_b * branch * theta, EXP_CAP)))
+    arg = -gamma_b * branch * theta
+    if dmu < 0.0 and arg > 0.0:
+        arg = 0.0
+    return T_sb * (mu_cb + dmu * math.exp(min(arg, EXP_CAP)))
 
 
 @dataclass(frozen=True)
@@ -218,7 +224,9 @@ class FrictionLaw:
             The magnitudes.
         """
         fp = self.params
-        arg = np.minimum(-fp.gamma_b * branch * theta, EXP_CAP)
+        # the continuation of an increasing law stops at theta = 0 (see slip_magnitude)
+        cap = 0.0 if self.dmu < 0 else EXP_CAP
+        arg = np.minimum(-fp.gamma_b * branch * theta, cap)
         return fp.T_sb * (fp.mu_cb + self.dmu * np.exp(arg))
 
     @property

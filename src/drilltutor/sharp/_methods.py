@@ -47,7 +47,15 @@ from typing import Any
 from .. import validate
 from ..operating import OperatingPoint, as_point
 from ..parameters import NormalizedParameters
-from ._modes import ModeOptions, radius_from_certificate, solve_modes, verify_modes
+from ._modes import (
+    SHAPE_METHODS,
+    ModeOptions,
+    check_friction_shape,
+    friction_shape_violation,
+    radius_from_certificate,
+    solve_modes,
+    verify_modes,
+)
 from ._nested import NestedOptions, radius_nested, solve_nested, verify_nested
 from ._slope import SlopeOptions, radius_slope, solve_slope, verify_slope
 
@@ -319,9 +327,16 @@ def bound_modes(N: int = 5, point: OperatingPoint | None = None, *,
     return _checked_modes("modes", N, point, params, executor, fractions)
 
 
+def _friction_of(params):
+    from ..parameters import normalize
+
+    return (normalize() if params is None else params).friction
+
+
 def _checked_modes(method: str, N, point, params, executor, fractions) -> MethodResult:
     """Validate the shared arguments of the ``tau0``-swept methods, then run ``method``."""
     N, point = _check(N, point, params)
+    check_friction_shape(method, _friction_of(params))
     return _modes(method, N, point, params, executor, _fractions(fractions))
 
 
@@ -415,6 +430,7 @@ def bound_nested(N: int = 5, point: OperatingPoint | None = None, *,
     from ..parameters import mu_max, normalize
 
     N, point = _check(N, point, params)
+    check_friction_shape("nested", _friction_of(params))
     t = time.perf_counter()
     first = _modes("shifted", N, point, params, executor, _fractions(fractions))
     if first.verdict != "feasible":
@@ -521,11 +537,16 @@ def best_bound(N: int, point: OperatingPoint | None = None, *,
     Returns
     -------
     BestBound
-        ``as_dict()`` has ``"bound_H"``, ``"verdict"``, ``"method"``, ``"margins"``.
+        ``as_dict()`` has ``"bound_H"``, ``"verdict"``, ``"method"``, ``"margins"``.  A
+        friction law outside the assumptions of the mode methods (not decreasing from
+        ``mu_sb`` to ``mu_cb``) leaves only ``"stick"`` to try.
     """
     N, point = _check(N, point, params)
     t = time.perf_counter()
-    tried = tuple(_best_run(m, N, point, params, executor) for m in BEST_METHODS)
+    # outside the friction-shape assumptions of the mode methods only "stick" applies
+    shape_ok = friction_shape_violation(_friction_of(params)) is None
+    methods = [m for m in BEST_METHODS if shape_ok or m not in SHAPE_METHODS]
+    tried = tuple(_best_run(m, N, point, params, executor) for m in methods)
     feas = [r for r in tried if r.verdict == "feasible"]
     if feas:
         win = min(feas, key=lambda r: r.bound_H)

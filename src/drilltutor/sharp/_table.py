@@ -128,6 +128,11 @@ def compare_methods(N: int, point: OperatingPoint | None = None, *,
     N, point = _check(N, point, params)
     for m in methods:
         validate.choice("methods", m, METHODS)
+    from ..parameters import normalize
+    from ._modes import check_friction_shape
+
+    for m in methods:  # refuse before any simulation or solve
+        check_friction_shape(m, (normalize() if params is None else params).friction)
     t_end = validate.nonnegative("t_end", t_end)
     sim = simulated_attractor(point, params=params, t_end=t_end) if t_end > 0 else None
     att = sim.worst if sim is not None else math.nan
