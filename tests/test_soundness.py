@@ -136,3 +136,53 @@ def test_decreasing_law_continuation_is_unchanged():
     assert v == 15145.0 * (0.5 + 0.3 * np.exp(min(0.9, EXP_CAP)))
     # an increasing law is continued by its value at theta = 0: never below mu_sb T_sb
     assert slip_magnitude(-50.0, 1.0, 1.0, 0.8, -0.3, 0.9) == pytest.approx(0.5)
+
+
+# ---- item 6: an "optimal" answer with a NaN entry is inconclusive, never a crash ----
+
+
+@pytest.fixture
+def nan_solver(monkeypatch):
+    """Clarabel's answer with one NaN entry in the first variable, status still optimal."""
+    import cvxpy as cp
+
+    real = cp.Problem.solve
+
+    def solve(self, *a, **kw):
+        out = real(self, *a, **kw)
+        if self.status == "optimal":
+            v = self.variables()[0]
+            val = np.array(v.value, dtype=float, copy=True).reshape(v.shape)
+            val.flat[0] = np.nan
+            v.save_value(val)
+        return out
+
+    monkeypatch.setattr(cp.Problem, "solve", solve)
+
+
+def test_nan_answer_of_theorem1_is_inconclusive(nan_solver):
+    from drilltutor.theorem1 import stability
+
+    c = stability(2, 1e-3, 10.0)
+    assert c.verdict == "inconclusive" and c.status == "optimal_nonfinite"
+
+
+def test_nan_answer_of_theorem2_is_inconclusive(nan_solver):
+    from drilltutor.practical import STICK_VALID, practical_bound
+
+    b = practical_bound(2, PT5, STICK_VALID.replace(tau0=0.01))
+    assert b.verdict == "inconclusive" and not np.isfinite(b.x_bound_H)
+
+
+def test_nan_answer_of_a_mode_method_is_inconclusive(nan_solver):
+    r = sharp.bound_modes(1, PT5, fractions=(0.9,))
+    assert r.verdict == "inconclusive" and r.bound_H == np.inf
+
+
+def test_eigen_recheck_of_a_nan_matrix_is_nan():
+    from drilltutor.lmi import decide, max_eig, min_eig
+
+    X = np.eye(3)
+    X[0, 1] = np.inf
+    assert np.isnan(min_eig(X)) and np.isnan(max_eig(X))
+    assert decide("optimal", {"m": min_eig(X)}, 1e-6) == "inconclusive"

@@ -26,12 +26,14 @@ from ._checks import gains as gains
 from ._checks import lmi_estimate as lmi_estimate
 from ._checks import order as order
 from ._checks import rate as rate
+from ._core import NONFINITE as NONFINITE
 from ._core import VERDICTS as VERDICTS
 from ._core import Certificate as Certificate
 from ._core import LyapunovValues as LyapunovValues
 from ._core import SolveInfo as SolveInfo
 from ._core import Verdict as Verdict
 from ._core import decide as decide
+from ._core import finite_status as finite_status
 from ._core import max_eig as max_eig
 from ._core import min_eig as min_eig
 from ._core import solve as solve
@@ -40,5 +42,5 @@ __all__ = [
     "DEFAULT_FORM", "FORMS", "Form", "U_matrix", "W_matrix", "check_form", "gamma_extra",
     "gamma_mu", "he", "sym", "check_size", "gains", "lmi_estimate", "order", "rate",
     "VERDICTS", "Certificate", "LyapunovValues", "SolveInfo", "Verdict", "decide", "max_eig",
-    "min_eig", "solve",
+    "min_eig", "solve", "finite_status", "NONFINITE",
 ]

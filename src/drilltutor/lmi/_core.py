@@ -28,6 +28,8 @@ __all__ = [
     "Certificate",
     "SolveInfo",
     "solve",
+    "finite_status",
+    "NONFINITE",
     "min_eig",
     "max_eig",
     "decide",
@@ -153,9 +155,49 @@ def solve(problem) -> SolveInfo:
         status = str(problem.status)
     except cp.error.SolverError as exc:
         status = f"solver_error: {exc}"
+    status = finite_status(problem, status)
     stats = getattr(problem, "solver_stats", None)
     t = getattr(stats, "solve_time", None) if stats is not None else None
     return SolveInfo(status, float(t) if t else math.nan)
+
+
+#: The status given to an "optimal" answer with a NaN or infinite entry (inconclusive).
+NONFINITE = "optimal_nonfinite"
+
+
+def finite_status(problem, status: str) -> str:
+    """``status``, unless the solver said optimal but a variable has a non-finite entry.
+
+    Such an answer proves nothing: its status becomes :data:`NONFINITE` (which
+    :func:`decide` calls inconclusive) and every variable's value is cleared, so that no
+    re-check computes eigenvalues of NaN.
+
+    Parameters
+    ----------
+    problem
+        A solved ``cvxpy.Problem``.
+    status
+        The status the solver reported.
+
+    Returns
+    -------
+    str
+        The status to use.
+    """
+    if status != "optimal":
+        return status
+    variables = problem.variables()
+    ok = True
+    for v in variables:
+        val = v.value
+        if val is not None and not np.all(np.isfinite(np.asarray(val, dtype=float))):
+            ok = False
+            break
+    if ok:
+        return status
+    for v in variables:
+        v.value = None
+    return NONFINITE
 
 
 def min_eig(X) -> float:
@@ -175,8 +217,11 @@ def min_eig(X) -> float:
 
 
 def _sym_eigs(X) -> NDArray[np.float64]:
-    """Ascending eigenvalues of ``(X + X^T) / 2`` in float64."""
+    """Ascending eigenvalues of ``(X + X^T) / 2`` in float64 (all NaN when ``X`` has a
+    non-finite entry: no verdict can rest on it)."""
     X = np.asarray(X, dtype=float)
+    if not np.all(np.isfinite(X)):
+        return np.full(max(X.shape[0], 1) if X.ndim else 1, np.nan)
     return np.linalg.eigvalsh(0.5 * (X + X.T))
 
 

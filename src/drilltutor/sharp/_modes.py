@@ -477,7 +477,9 @@ def _run(problem) -> str:
                 problem.solve(solver=cp.CLARABEL, **kw)
         except cp.error.SolverError:
             continue
-        status = str(problem.status)
+        from ..lmi import finite_status
+
+        status = finite_status(problem, str(problem.status))  # NaN entries: inconclusive
         if status == "optimal":
             break
     return status

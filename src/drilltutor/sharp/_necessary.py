@@ -160,7 +160,9 @@ def necessary_radius(N: int = 5, point: OperatingPoint | None = None, *,
         with warnings.catch_warnings():  # an inaccurate solve is reported in ``status``
             warnings.simplefilter("ignore")
             prob.solve(solver=cp.CLARABEL)
-        status = str(prob.status)
+        from ..lmi import finite_status
+
+        status = finite_status(prob, str(prob.status))  # NaN entries: not an answer
     except cp.error.SolverError:
         status = "solver_error"
     r2 = rho2.value
