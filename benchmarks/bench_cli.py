@@ -9,9 +9,14 @@ Run: .venv/bin/python benchmarks/bench_cli.py
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
-import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import _timing  # noqa: E402
 
 REPEAT = 7
 HEAVY = ("cvxpy", "sympy", "matplotlib")
@@ -23,15 +28,6 @@ COMMANDS = {
     "drilltutor simulate --help": [sys.executable, "-m", "drilltutor", "simulate", "--help"],
     "drilltutor bound --help": [sys.executable, "-m", "drilltutor", "bound", "--help"],
 }
-
-
-def best_time(cmd: list[str]) -> float:
-    best = float("inf")
-    for _ in range(REPEAT):
-        t0 = time.perf_counter()
-        subprocess.run(cmd, capture_output=True, check=True)
-        best = min(best, time.perf_counter() - t0)
-    return best
 
 
 def heavy_imports(args: list[str]) -> list[str]:
@@ -51,14 +47,20 @@ def heavy_imports(args: list[str]) -> list[str]:
 
 
 def main() -> None:
-    base = best_time(COMMANDS['python -c "import numpy"'])
-    print(f"{'command':30s} {'best [s]':>9} {'/ numpy':>8} {'target':>8} {'heavy imports':>16}")
+    tab = _timing.Table("cli")
+    old_env = dict(os.environ, PYTHONPATH=_timing.base_src())
+    base = None
     for name, cmd in COMMANDS.items():
-        t = best_time(cmd)
+        t = _timing.measure_process(cmd, k=REPEAT)
+        b = _timing.measure_process(cmd, k=REPEAT, env=old_env)
+        if base is None:
+            base = t
         args = cmd[3:] if name.startswith("drilltutor") else None
         heavy = ",".join(heavy_imports(args)) if args is not None else ""
         target = "0.3 s" if name in ("drilltutor --help", "drilltutor params") else ""
-        print(f"{name:30s} {t:9.3f} {t / base:8.2f} {target:>8} {heavy or '-':>16}")
+        tab.add(name, t, baseline=b, target=target,
+                note=f"{t.wall_best / base.wall_best:.2f} x numpy's; heavy: {heavy or '-'}")
+    tab.emit()
 
 
 if __name__ == "__main__":

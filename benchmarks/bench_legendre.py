@@ -5,11 +5,17 @@ Run: .venv/bin/python benchmarks/bench_legendre.py
 
 from __future__ import annotations
 
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
 from drilltutor.legendre import numeric, symbolic, verify
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import _timing  # noqa: E402
 
 
 def _time(fn, *args, **kw) -> float:
@@ -35,6 +41,12 @@ def main() -> None:
     chi = verify.modal_solution(xs, ts, 1.57, 0.27)
     t = _time(verify.lemma_residual_along, xs, ts, chi, 8, 1.57, 0.27)
     print(f"lemma_residual_along, 401 x 401 grid, N = 8: {1e3 * t:.1f} ms")
+    tab = _timing.Table("legendre")
+    tab.add("lemma_matrices N=8 (numpy)",
+            _timing.measure(lambda: numeric.lemma_matrices(8, 1.57, 0.27), k=9))
+    tab.add("lemma_residual_along 401 x 401, N=8",
+            _timing.measure(lambda: verify.lemma_residual_along(xs, ts, chi, 8, 1.57, 0.27), k=3))
+    tab.emit()
 
 
 if __name__ == "__main__":

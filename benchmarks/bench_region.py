@@ -9,12 +9,17 @@ from __future__ import annotations
 
 import argparse
 import multiprocessing as mp
-import time
+import sys
 from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
 
 import numpy as np
 
 from drilltutor import hopf, region
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import _timing  # noqa: E402
 
 
 def grid(n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -32,36 +37,37 @@ def main() -> None:
     ap.add_argument("--orders", action="store_true")
     ap.add_argument("--order-grid", type=int, default=8)
     args = ap.parse_args()
-    rows = []
-    t0 = time.perf_counter()
-    c = hopf.critical_omega0(1e-3, 10.0)
-    rows.append(("critical_omega0 (kp=1e-3, ki=10)", time.perf_counter() - t0,
-                 f"Omega0* = {c.omega0_critical:.6g} rad/s, f = {c.frequency_hz:.6g} Hz", "-"))
+    tab = _timing.Table("region")
+    t = _timing.measure(lambda: hopf.critical_omega0(1e-3, 10.0), k=3)
+    c = t.out
+    tab.add("critical_omega0 (kp=1e-3, ki=10)", t,
+            note=f"Omega0* = {c.omega0_critical:.6g} rad/s, f = {c.frequency_hz:.6g} Hz")
     kps, kis = grid(args.grid)
-    with ProcessPoolExecutor(args.workers, mp_context=mp.get_context("spawn")) as ex:
-        t0 = time.perf_counter()
-        m = region.two_sided_map(args.N, kps, kis, executor=ex, progress=False)
-        wall = time.perf_counter() - t0
-        rows.append((f"two_sided_map {args.grid}x{args.grid}, N={args.N}, {args.workers} workers",
-                     wall, f"certified {m.certified_fraction:.4f} of exact "
-                     f"{m.exact_fraction:.4f}, certified-but-unstable "
-                     f"{m.certified_but_unstable}",
-                     "< 120 s" + (" ok" if wall < 120 else " MISSED")))
-        for mu in (0.0, 0.005) if args.orders else ():
-            kps, kis = grid(args.order_grid)
-            t0 = time.perf_counter()
-            f = region.fraction_by_order(kps, kis, mu=mu, executor=ex, progress=False)
-            rows.append((f"fraction_by_order N=0..6, mu={mu:g}, "
-                         f"{args.order_grid}x{args.order_grid}",
-                         time.perf_counter() - t0,
-                         " ".join(f"N{n}:{x:.3f}" for n, x in zip(f.N_values,
-                                                                  f.certified_fraction,
-                                                                  strict=True))
-                         + f" bad={sum(f.certified_but_unstable)}", "-"))
-    width = max(len(r[0]) for r in rows)
-    print(f"{'benchmark':{width}}  {'wall [s]':>9}  target     result")
-    for name, wall, res, target in rows:
-        print(f"{name:{width}}  {wall:9.2f}  {target:9}  {res}")
+
+    def run_map():
+        with ProcessPoolExecutor(args.workers, mp_context=mp.get_context("spawn")) as ex:
+            return region.two_sided_map(args.N, kps, kis, executor=ex, progress=False)
+
+    t = _timing.measure(run_map, k=1)
+    m = t.out
+    tab.add(f"two_sided_map {args.grid}x{args.grid}, N={args.N}, {args.workers} workers", t,
+            target="< 120 s wall", note=f"certified {m.certified_fraction:.4f} of exact "
+            f"{m.exact_fraction:.4f}, certified-but-unstable {m.certified_but_unstable}; "
+            "CPU includes the workers")
+    for mu in (0.0, 0.005) if args.orders else ():
+        kps, kis = grid(args.order_grid)
+
+        def run_orders(mu=mu, kps=kps, kis=kis):
+            with ProcessPoolExecutor(args.workers, mp_context=mp.get_context("spawn")) as ex:
+                return region.fraction_by_order(kps, kis, mu=mu, executor=ex, progress=False)
+
+        t = _timing.measure(run_orders, k=1)
+        f = t.out
+        tab.add(f"fraction_by_order N=0..6, mu={mu:g}, {args.order_grid}x{args.order_grid}", t,
+                note=" ".join(f"N{n}:{x:.3f}" for n, x in zip(f.N_values, f.certified_fraction,
+                                                              strict=True))
+                + f" bad={sum(f.certified_but_unstable)}")
+    tab.emit()
 
 
 if __name__ == "__main__":

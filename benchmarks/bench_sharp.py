@@ -1,5 +1,8 @@
 """Benchmark of drilltutor.sharp: best_bound at N = 5 (target < 10 s) and the methods table.
 
+``best_bound`` is timed in a fresh process for this checkout and for the baseline
+(``_timing.BASE_REF``) in the same run (imports and a warm-up call outside the clock).
+
 Run: ``OMP_NUM_THREADS=1 PYTHONPATH=src python benchmarks/bench_sharp.py [--full]``.
 ``--full`` adds the slow ``piecewise`` method and an Omega0 sweep of best_bound against the
 simulated attractor.
@@ -8,25 +11,37 @@ simulated attractor.
 from __future__ import annotations
 
 import sys
-import time
+from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import _timing  # noqa: E402
+
+SETUP = """
 from drilltutor.operating import OperatingPoint
-from drilltutor.sharp import METHODS, best_bound, compare_methods, simulated_attractor
-
-TARGET_SECONDS = 10.0
+from drilltutor.sharp import best_bound
+best_bound(1, OperatingPoint())
+"""
+BODY = """
+b = best_bound(5, OperatingPoint())
+(round(b.bound_H, 6), b.method, b.verdict)
+"""
 
 
 def main(full: bool = False) -> None:
-    best_bound(1, OperatingPoint())  # warm-up: imports (cvxpy, scipy) are not the benchmark
-    t = time.perf_counter()
-    b = best_bound(5, OperatingPoint())
-    dt = time.perf_counter() - t
-    flag = "OK" if dt < TARGET_SECONDS else "SLOW"
-    print(f"best_bound(N=5, paper point): {b.bound_H:.2f} ({b.method}, {b.verdict}) "
-          f"in {dt:.2f} s [target < {TARGET_SECONDS:g} s: {flag}]")
+    from drilltutor.operating import OperatingPoint
+    from drilltutor.sharp import METHODS, best_bound, compare_methods, simulated_attractor
+
+    tab = _timing.Table("sharp")
+    t = _timing.measure_in(_timing.here_src(), SETUP, BODY, k=3, warmup=0)
+    b = _timing.measure_in(_timing.base_src(), SETUP, BODY, k=3, warmup=0)
+    tab.add("best_bound N=5, paper point", t, baseline=b, target="< 10 s",
+            note=f"{t.out} (before {b.out})")
     methods = METHODS if full else tuple(m for m in METHODS if m != "piecewise")
-    table = compare_methods(5, OperatingPoint(), methods=methods)
-    print(table.text())
+    tm = _timing.measure(lambda: compare_methods(5, OperatingPoint(), methods=methods), k=1)
+    tab.add(f"compare_methods N=5 ({len(methods)} methods)", tm)
+    tab.emit()
+    print(tm.out.text())
     if not full:
         return
     print("\nOmega0 sweep (N = 5): best bound vs simulated attractor")
