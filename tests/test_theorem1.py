@@ -287,9 +287,10 @@ def test_decay_rate_mu_start_zero_refused_not_hung():
     from drilltutor.errors import ParameterError
 
     with pytest.raises(ParameterError, match="mu_start"):
-        t1.decay_rate(1, 1e-3, 10.0, params=P0, mu_start=0.0)
+        t1.decay_rate(1, 1e-3, 10.0, params=P0, search=t1.DecaySearch(mu_start=0.0))
     with pytest.raises(ParameterError, match="max_solves"):
-        t1.decay_rate(1, 1e-3, 10.0, params=P0, tol=1e-9, max_solves=4)
+        t1.decay_rate(1, 1e-3, 10.0, params=P0, tol=1e-9,
+                      search=t1.DecaySearch(max_solves=4))
 
 
 def test_gains_of_any_real_type():
@@ -344,3 +345,25 @@ def test_certificate_is_the_core_type():
     assert isinstance(cert, lmi.Certificate)
     assert cert.verdict in lmi.VERDICTS and "Theorem 1" in cert.certifies
     assert isinstance(cert.variables, lmi.LyapunovValues)
+
+
+@pytest.mark.parametrize("N, kp, ki", [(1, 1e-3, 10.0), (5, 1e-3, 10.0), (2, 5e-3, 1.0)])
+def test_decay_rate_secant_half_the_solves_of_bisection(N, kp, ki):
+    """The secant search on the margin t*(mu) certifies the bisection's rate (within tol) in
+    at most half its solves; both count their solves in the result."""
+    a = t1.decay_rate(N, kp, ki, params=P0, tol=1e-7)
+    b = t1.decay_rate(N, kp, ki, params=P0, tol=1e-7, search=t1.DecaySearch("bisection"))
+    assert a.method == "secant" and b.method == "bisection"
+    assert a.certified and a.certificate.feasible and math.isclose(a.certificate.mu, a.mu)
+    assert abs(a.mu - b.mu) <= 1e-7
+    lo, hi = a.bracket
+    assert lo == a.mu and 0 < hi - lo <= 1e-7
+    assert a.n_solves == a.iterations <= b.iterations / 2
+
+
+def test_decay_rate_secant_with_cap():
+    a = t1.decay_rate(2, 1e-3, 10.0, params=P0, tol=1e-7, cap="mu_max")
+    b = t1.decay_rate(2, 1e-3, 10.0, params=P0, tol=1e-7, cap="mu_max",
+                      search=t1.DecaySearch("bisection"))
+    assert abs(a.mu - b.mu) <= 1e-7 and a.iterations <= b.iterations / 2
+    assert a.bracket[1] <= mu_max(P0, 1e-3)

@@ -18,6 +18,7 @@ from ..lmi import gamma_extra as gamma_extra
 from ..lmi import gamma_mu as gamma_mu
 from ..lmi import he as he
 from ._decay import DecayRateResult as DecayRateResult
+from ._decay import DecaySearch as DecaySearch
 from ._decay import decay_rate as decay_rate
 from ._identity import IdentityCheck as IdentityCheck
 from ._identity import lyapunov_identity as lyapunov_identity
@@ -46,6 +47,6 @@ __all__ = [
     "Theorem1Matrices", "build_matrices", "he", "theta1", "theta2", "Q_N", "S_N", "theta_N",
     "gamma_extra", "U_matrix", "W_matrix", "FORMS", "printed_D_N", "theta_mu", "gamma_mu",
     "IdentityCheck", "random_admissible_state", "lyapunov_identity", "StabilityCertificate",
-    "Theorem1LMI", "stability", "DecayRateResult", "decay_rate", "StabilityMap",
+    "Theorem1LMI", "stability", "DecayRateResult", "DecaySearch", "decay_rate", "StabilityMap",
     "stability_map", "VERDICTS", "DEFAULT_MARGIN_TOL",
 ]
