@@ -69,7 +69,6 @@ def _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf,
     k1, n_steps, every, nsub, linear = ints[0], ints[1], ints[2], ints[3], ints[4]
     hdt, a2x, hs = 0.5 * dt, 2.0 * a, dt / nsub
     room = ev_t.shape[1] - MAX_EVENTS_PER_STEP - 1
-    s = np.empty(n1)  # scratch of this member (a thread of its own in the parallel run)
     u = U[i].copy()
     v = np.empty_like(u)
     z1f, z2f, sf, mf, Ff = z1[i], z2[i], slope[i], mode[i], F[i]
@@ -77,21 +76,22 @@ def _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf,
     k = kdone[i]
     while k < k1 and ev_n[i] <= room:
         k += 1
-        for j in range(n1):
-            s[j] = (u[0, j] + u[1, j]) * a
-        for j in range(n):
-            v[0, j] = u[0, j + 1] - s[j + 1]
-            v[1, j + 1] = u[1, j] - s[j]
+        # one fused pass over the interior nodes: the bit-side correction (s = (u0 + u1) a),
+        # the shift of the characteristics and the top-side correction (S), with the same
+        # arithmetic in the same order as three passes (bitwise the same step)
+        u0, u1, v0, v1 = u[0], u[1], v[0], v[1]
         for j in range(1, n):
-            S = (v[0, j] + v[1, j]) * kap
-            v[0, j] -= S
-            v[1, j] -= S
-        r1 = v[0, 0]
+            p0 = u0[j + 1] - (u0[j + 1] + u1[j + 1]) * a
+            p1 = u1[j - 1] - (u0[j - 1] + u1[j - 1]) * a
+            S = (p0 + p1) * kap
+            v0[j] = p0 - S
+            v1[j] = p1 - S
+        r1 = u0[1] - (u0[1] + u1[1]) * a
         r3 = z2f + 0.5 * hdt * (u[0, 0] + u[1, 0]) - dt * omf
         v[0, 0] = cst[0, i] * r1 + cst[3, i] * r3 + cst[6, i]
         v[1, 0] = cst[1, i] * r1 + cst[4, i] * r3 + cst[7, i]
         z2f = cst[2, i] * r1 + cst[5, i] * r3 + cst[8, i]
-        w0, q = u[1, n], v[1, n]
+        w0, q = u1[n], u1[n - 1] - (u0[n - 1] + u1[n - 1]) * a
         zpred = z1f + dt * sf
         w1 = q - a2x * zpred
         if linear:
