@@ -299,3 +299,27 @@ def test_a_run_from_the_equilibrium_stays_there(omega0, kp, ki, linear, paper):
     assert not r.diverged and r.stick_intervals.size == 0
     assert np.max(np.abs(r.z1 - omega0)) < 1e-8 * max(1.0, omega0)
     assert np.max(r.energy) < 1e-12 * max(1.0, omega0**2)
+
+
+def test_first_order_kernel_agrees_with_numpy_reference():
+    """The compiled first-order scheme makes the numpy stepper's arithmetic: linear and
+    slipping members agree to rounding (bitwise but for the energy sum); a stuck bit's
+    chatter amplifies ulp differences of exp, so stick-slip agrees bitwise only before it."""
+    from drilltutor.models import FirstOrder
+
+    pts = [OperatingPoint(omega0=om) for om in (3.0, 12.0, 40.0)]
+    for linear in (False, True):
+        model = TorsionalModel(P, linear=linear)
+        for save in (SaveAt(), SaveAt(every=7, profiles_every=50)):
+            kw = dict(model=model, t_end=20.0, save=save)
+            ref = simulate(pts, scheme=FirstOrder(40, backend="numpy"), **kw)
+            new = simulate(pts, scheme=FirstOrder(40, backend="numba"), **kw)
+            for n, (a, b) in enumerate(zip(ref, new, strict=True)):
+                assert np.array_equal(a.t, b.t)
+                assert np.array_equal(a.profile_times, b.profile_times)
+                m = a.t.size if (linear or n > 0) else int(np.searchsorted(a.t, 1.0))
+                for f in ("z1", "z2", "phi_t0", "friction", "stuck"):
+                    assert np.array_equal(getattr(a, f)[:m], getattr(b, f)[:m]), f
+                assert np.allclose(a.energy[:m], b.energy[:m], rtol=1e-12, atol=0)
+                if linear or n > 0:
+                    assert np.array_equal(a.chi_profiles, b.chi_profiles)

@@ -31,7 +31,7 @@ from ._bit import MAX_EVENTS_PER_STEP, _event_step, slip_slope
 from ._problem import Problem, Records, State
 from ._result import DIVERGENCE_BOUND
 
-__all__ = ["available", "threads", "KernelStepper"]
+__all__ = ["available", "threads", "KernelStepper", "FirstOrderKernelStepper", "njit"]
 
 EVENT_CAPACITY = 4 * MAX_EVENTS_PER_STEP
 #: Members a thread takes at a time in a parallel batch.  Members differ in cost (stick-slip
@@ -173,6 +173,66 @@ def _run_parallel(U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf, 
                         wflat, c, ints, R, ev_t, ev_k, ev_n)  # fmt: skip
 
 
+def _run_first_order(U, z1, z2, F, kdone, alive, div_t, mem, c, fo, ints, Uinf, wflat, R):
+    """The paper's first-order scheme (:class:`.paper.FirstOrderStepper`'s step, member by
+    member, one fused pass over the nodes): every live member from ``kdone[i]`` to step
+    ``ints[0]``.  ``mem[:, i] = (Omega0, kp Omega0, 1 - c (g + kp), 1 + c (g + kp), ki, T0,
+    zinf1, zinf2)``; ``fo = (nu, gamma_t dt / 2, 2 c, dt, kick)``; ``ints = (k1, n_steps,
+    every, linear)``."""
+    n1 = U.shape[2]
+    n = n1 - 1
+    A1c, a2cb, a2, T_sb, mu_cb, dmu, gb = c[0], c[1], c[2], c[3], c[4], c[5], c[6]
+    nu, g2, c2x, dt, kick = fo[0], fo[1], fo[2], fo[3], fo[4]
+    k1, n_steps, every, linear = ints[0], ints[1], ints[2], ints[3]
+    for i in range(U.shape[0]):
+        if not alive[i]:
+            continue
+        u = U[i].copy()
+        v = np.empty_like(u)
+        z1f, z2f, Ff = z1[i], z2[i], F[i]
+        om, kpom, one_m, one_p, ki, T0 = mem[0, i], mem[1, i], mem[2, i], mem[3, i], \
+            mem[4, i], mem[5, i]
+        k = kdone[i]
+        while k < k1:
+            k += 1
+            u0, u1, v0, v1 = u[0], u[1], v[0], v[1]
+            v0[0] = ((u0[1] - u0[0]) * nu + u0[0]) - (u0[0] + u1[0]) * g2
+            for j in range(1, n):
+                sj = (u0[j] + u1[j]) * g2
+                v0[j] = ((u0[j + 1] - u0[j]) * nu + u0[j]) - sj
+                v1[j] = (u1[j] - (u1[j] - u1[j - 1]) * nu) - sj
+            v1[n] = (u1[n] - (u1[n] - u1[n - 1]) * nu) - (u0[n] + u1[n]) * g2
+            z2f = z2f + dt * (0.5 * (u0[0] + u1[0]) - om)
+            v1[0] = (one_m * v0[0] + c2x * (kpom - ki * z2f)) / one_p
+            z1f = z1f + dt * (A1c * (u1[n] - z1f) - a2cb * z1f - a2 * Ff)
+            if linear:
+                Ff = T0
+            else:
+                sg = 1.0 if z1f > 0 else (-1.0 if z1f < 0 else 0.0 * z1f)
+                Ff = slip_magnitude(abs(z1f), 1.0, T_sb, mu_cb, dmu, gb) * sg
+            v0[n] = 2.0 * z1f - v1[n]
+            u, v = v, u
+            if not (abs(z1f) <= DIVERGENCE_BOUND and abs(z2f) <= DIVERGENCE_BOUND):
+                alive[i] = False  # (NaN compares False: a NaN member stops here too)
+                div_t[i] = k * dt
+                break
+            j = -1
+            if k % every == 0:
+                j = k // every
+            elif k == n_steps:
+                j = n_steps // every + 1
+            if j >= 0:
+                e = (z1f - mem[6, i]) ** 2 + (z2f - mem[7, i]) ** 2
+                R[i, 0, j] = z1f
+                R[i, 1, j] = z2f
+                R[i, 2, j] = 0.5 * (u[0, 0] + u[1, 0])
+                R[i, 3, j] = field_energy(u, Uinf[i], wflat) + e
+                R[i, 4, j] = Ff
+                R[i, 5, j] = 1.0 if (not linear and abs(z1f) <= kick) else 0.0
+        U[i] = u
+        z1[i], z2[i], F[i], kdone[i] = z1f, z2f, Ff, k
+
+
 def field_energy(u, uinf, wflat):
     """``(1/2) int |chi - chi_inf|^2`` by the trapezoid rule (weights ``wflat``)."""
     n1 = u.shape[1]
@@ -218,31 +278,48 @@ def _drop_stale_cache() -> None:
         return
 
 
-@functools.cache
-def compiled():
-    """The compiled kernels ``(serial, parallel)`` (numba imported and the functions
-    compiled, or loaded from the cache, on first call)."""
+def njit(fn=None, **options):
+    """``numba.njit`` with the options every kernel of this package shares: the one place
+    that decides caching (``cache=True``: compiled once per machine, loaded from the cache
+    by later processes).  Used bare (``njit(f)``) or with options (``njit(parallel=True)``).
+    """
     import numba
 
+    deco = numba.njit(cache=True, **options)
+    return deco if fn is None else deco(fn)
+
+
+@functools.cache
+def _compiled_parts():
+    """The compiled friction branch and bit event step (shared by the kernels)."""
     from .. import friction
 
     _drop_stale_cache()
-
-    jit = numba.njit(cache=True)
-    mag = jit(friction.slip_magnitude)
-    slope = jit(_rebind(_bit.slip_slope, slip_magnitude=mag))
-    herm = jit(_bit._hermite)
-    sign = jit(_bit._sign)
-    root = jit(_rebind(_bit.hermite_root, _hermite=herm, _sign=sign))
-    push = jit(_bit._push)
-    ev = jit(
+    mag = njit(friction.slip_magnitude)
+    slope = njit(_rebind(_bit.slip_slope, slip_magnitude=mag))
+    herm = njit(_bit._hermite)
+    sign = njit(_bit._sign)
+    root = njit(_rebind(_bit.hermite_root, _hermite=herm, _sign=sign))
+    push = njit(_bit._push)
+    ev = njit(
         _rebind(
             _bit._event_step, slip_slope=slope, slip_magnitude=mag, hermite_root=root, _push=push
         )
     )
     # the energy sum may be reassociated (vectorised); the step itself is not
-    energy = numba.njit(cache=True, fastmath={"reassoc", "nsz", "contract"})(field_energy)
-    member = jit(
+    energy = njit(fastmath={"reassoc", "nsz", "contract"})(field_energy)
+    return mag, slope, ev, energy
+
+
+@functools.cache
+def compiled():
+    """The compiled Filippov kernels ``(serial, parallel)`` (numba imported and the
+    functions set up on first call; each is compiled, or loaded from the cache, on its own
+    first call: a single run never compiles the parallel driver)."""
+    import numba
+
+    mag, slope, ev, energy = _compiled_parts()
+    member = njit(
         _rebind(
             _run_member,
             _event_step=ev,
@@ -251,11 +328,18 @@ def compiled():
             field_energy=energy,
         )
     )
-    serial = jit(_rebind(_run_serial, _run_member=member))
-    parallel = numba.njit(cache=True, parallel=True)(
+    serial = njit(_rebind(_run_serial, _run_member=member))
+    parallel = njit(parallel=True)(
         _rebind(_run_parallel, _run_member=member, prange=numba.prange)
     )
     return serial, parallel
+
+
+@functools.cache
+def compiled_first_order():
+    """The compiled first-order scheme (:func:`_run_first_order`)."""
+    mag, _, _, energy = _compiled_parts()
+    return njit(_rebind(_run_first_order, slip_magnitude=mag, field_energy=energy))
 
 
 def threads() -> int:
@@ -357,4 +441,40 @@ class KernelStepper:
             if not np.any(state.alive & (state.k < k1)):
                 break
         self._record_times(rec, k0, int(state.k.max()))
+        rec.n_rec = max(rec.n_rec, int(np.max(np.nonzero(np.isfinite(rec.Rt))[0])) + 1)
+
+
+class FirstOrderKernelStepper:
+    """Advances a batch with the compiled first-order scheme (members one after the other;
+    the same arithmetic as :class:`.paper.FirstOrderStepper`, the energy sum vectorised: the
+    series agree with it to rounding)."""
+
+    def __init__(self, scheme, problem: Problem) -> None:
+        self.pb = problem
+        self.run = compiled_first_order()
+        p = problem.p
+        cG = p.c * (p.g + problem.kp)
+        T0 = np.broadcast_to(problem.T0, (problem.B,))
+        self.mem = np.ascontiguousarray(np.vstack([
+            problem.om, problem.kp * problem.om, 1.0 - cG, 1.0 + cG, problem.ki, T0,
+            problem.zinf.T]))  # fmt: skip
+        self.fo = np.array([p.c * problem.dt * problem.cells, 0.5 * p.gamma_t * problem.dt,
+                            2.0 * p.c, problem.dt, problem.dt * problem.bit.a2 *
+                            problem.bit.bound])  # fmt: skip
+
+    def advance(self, state: State, k1: int, rec: Records) -> None:
+        """Steps up to ``k1`` of every live member (a diverged member stops at the step
+        that left the bound, as in the Filippov kernel)."""
+        pb = self.pb
+        k0 = int(state.k.max())
+        ints = np.array([k1, pb.n_steps, rec.every, int(pb.model.linear)])
+        self.run(state.U, state.z1, state.z2, state.F, state.k, state.alive,
+                 state.diverged_at, self.mem, np.array(pb.bit.as_tuple()), self.fo, ints,
+                 pb.Uinf, pb.wflat, rec.R)  # fmt: skip
+        every = rec.every
+        k = int(state.k.max())
+        j0, j1 = k0 // every + 1, k // every + 1
+        rec.Rt[j0:j1] = (np.arange(j0, j1, dtype=np.int64) * every) * pb.dt
+        if k == pb.n_steps and k0 < k and k % every:
+            rec.Rt[k // every + 1] = k * pb.dt
         rec.n_rec = max(rec.n_rec, int(np.max(np.nonzero(np.isfinite(rec.Rt))[0])) + 1)

@@ -34,13 +34,25 @@ class FirstOrder(SchemeBase):
         Time step; default ``dx / (2 c)`` (CFL number 1/2: at CFL 1 the explicit friction
         chatter excites an undamped grid-scale wave that grows); must satisfy
         ``dt <= dx / c``.
+    backend
+        ``"numpy"`` (default: the vectorised numpy stepper, the reference), ``"numba"`` or
+        ``"auto"`` (compiled kernel when numba imports, else numpy; about 10x less CPU).
+        The kernel makes the same arithmetic; only ``exp`` in the friction may differ from
+        numpy's (SIMD) one by an ulp, and the explicit friction chatter of a stuck bit
+        amplifies such a difference (as it does one between two numpy builds): linear and
+        slipping runs agree to rounding, stick-slip runs agree until the chatter starts,
+        then statistically.
     """
 
     cells: int = 80
     dt: float | None = None
+    backend: str = "numpy"
     name = "paper"
 
     def __post_init__(self) -> None:
+        from .filippov import BACKENDS
+
+        validate.choice("backend", self.backend, BACKENDS)
         object.__setattr__(self, "cells", check_cells(self.cells))
         if self.dt is not None:
             object.__setattr__(self, "dt", validate.positive("dt", self.dt))
@@ -90,8 +102,24 @@ class FirstOrder(SchemeBase):
         """``|z1|`` below one explicit friction kick ``dt alpha2 T_sb mu_sb``."""
         return np.abs(state.z1) <= problem.dt * problem.bit.a2 * problem.bit.bound
 
-    def stepper(self, problem: Problem) -> FirstOrderStepper:
-        """The (numpy, vectorised) stepper.
+    def use_kernel(self) -> bool:
+        """Whether this run uses the compiled kernel.
+
+        Returns
+        -------
+        bool
+            ``True`` for the numba kernel.
+        """
+        if self.backend == "numpy":
+            return False
+        from . import _kernel
+
+        if self.backend == "numba" and not _kernel.available():
+            raise ParameterError("backend='numba' needs numba installed (pip install numba)")
+        return _kernel.available()
+
+    def stepper(self, problem: Problem):
+        """The compiled or the numpy (vectorised) stepper.
 
         Parameters
         ----------
@@ -100,9 +128,13 @@ class FirstOrder(SchemeBase):
 
         Returns
         -------
-        FirstOrderStepper
-            Its stepper.
+        Stepper
+            The compiled ``FirstOrderKernelStepper`` or :class:`FirstOrderStepper`.
         """
+        if self.use_kernel():
+            from ._kernel import FirstOrderKernelStepper
+
+            return FirstOrderKernelStepper(self, problem)
         return FirstOrderStepper(self, problem)
 
 
