@@ -19,7 +19,8 @@ from typing import NoReturn
 
 __all__ = ["main", "build_parser", "EXIT_ERROR", "EXIT_INTERRUPTED"]
 
-_GROUPS = ("params", "simulate", "linear", "practical", "reproduce", "spectrum", "hopf", "region")
+_GROUPS = ("params", "simulate", "linear", "practical", "reproduce", "spectrum", "hopf", "region",
+           "rig", "analyze")
 
 #: Exit code of every refused input or failed run.
 EXIT_ERROR = 2

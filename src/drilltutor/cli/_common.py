@@ -107,6 +107,8 @@ def emit(result: Mapping[str, Any], as_json: bool) -> str:
     """Text for a subcommand's result: JSON (``--json``) or a table."""
     if as_json:
         return json.dumps(to_jsonable(result), indent=2)
+    if "_text" in result:  # a subcommand whose readable output is a text (rig --template)
+        return str(result["_text"]).rstrip("\n")
     tables = result.get("_table")
     if tables is None:
         return render_table(_default_rows(result))
