@@ -22,12 +22,15 @@ key                             meaning (the library function that computes it)
                                 ``drilltutor spectrum``
 ``spectrum.decay_rate``         ``-max(Re s)`` of that loop
 ``spectrum.rightmost``          ``[re, im]`` of the rightmost roots (``count`` of them)
+``spectrum.chain_abscissa``     asymptote ``-mu_max - gamma_t / 2`` of the neutral chain
 ``theorem1.verdict``            Theorem 1 at ``mu = 0`` (``theorem1.stability``); as
                                 ``drilltutor stability``
 ``theorem1.decay_rate``         certified rate, Corollary 1 (``theorem1.decay_rate``,
-                                ``cap="mu_max"``); as ``drilltutor decay-rate --cap mu_max``
+                                ``cap="mu_max"``); as ``drilltutor decay-rate --cap mu_max``;
+                                ``certified`` and the bisection ``bracket``
 ``critical.omega0_critical``    ``Omega0*`` [rad/s] (``hopf.critical_omega0``); as
-                                ``drilltutor hopf``; also ``frequency_hz``, ``status``
+                                ``drilltutor hopf``; also ``frequency_hz``, ``status``,
+                                ``bracket`` (unstable, stable speeds)
 ``set_points[i].omega0``        the set point [rad/s]
 ``set_points[i].equilibrium``   ``T0`` [N m], ``phi_x1``, ``slope``, ``z2``
                                 (``models.equilibrium``)
