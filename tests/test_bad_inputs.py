@@ -141,6 +141,77 @@ def _rows() -> list[Row]:
         Row(("params", "--omega0", "1e300"), EITHER),
         Row(("params", "--kp", "1e300"), EITHER),
     ]
+    return rows + _rig_rows()
+
+
+def _rig_file(name: str, edit) -> str:
+    """A copy of the paper's rig file with one line changed, in a scratch folder."""
+    import tempfile
+    from pathlib import Path
+
+    folder = Path(tempfile.gettempdir()) / "drilltutor-bad-rigs"
+    folder.mkdir(exist_ok=True)
+    text = (Path(__file__).resolve().parents[1] / "rigs" / "paper.toml").read_text()
+    path = folder / f"{name}.toml"
+    path.write_text(edit(text))
+    return str(path)
+
+
+def _rig_rows() -> list[Row]:
+    """Bad rig files (issue 18): missing fields, wrong units, negative lengths, NaN, a friction
+    law outside the analysis' assumptions; and bad ``analyze`` flags."""
+    def sub(old, new):
+        return lambda text: text.replace(old, new, 1)
+
+    files = {
+        "missing-length": (sub("length = 2000.0", "# no length"), "string.length"),
+        "negative-length": (sub("length = 2000.0", "length = -2000.0"), "string.length"),
+        "nan-length": (sub("length = 2000.0", "length = nan"), "string.length"),
+        "inf-density": (sub("density = 8000.0", "density = inf"), "string.density"),
+        "units-text": (sub("length = 2000.0", 'length = "2000 m"'), "string.length"),
+        "units-gpa": (sub("shear_modulus = 79.3e9", "shear_modulus = 79.3"),
+                      "string.shear_modulus"),
+        "units-inches": (sub("polar_moment = 1.19e-5", "outer_diameter = 5.0\ninner_diameter"
+                             " = 4.276"), "string.outer_diameter"),
+        "friction-increasing": (sub("coulomb_friction = 0.5", "coulomb_friction = 0.9"),
+                                "mu_cb"),
+        "friction-flat": (sub("coulomb_friction = 0.5", "coulomb_friction = 0.8"), "mu_cb"),
+        "friction-no-decrease": (sub("velocity_decrease_rate = 0.9",
+                                     "velocity_decrease_rate = 0.0"),
+                                 "bit.velocity_decrease_rate"),
+        "negative-inertia": (sub("inertia = 89.0", "inertia = -89.0"), "bha.inertia"),
+        "missing-torque": (sub("static_torque = 15145.0", ""), "bit.static_torque"),
+        "unknown-field": (sub("length = 2000.0", "lenght = 2000.0"), "string.lenght"),
+        "zero-ki": (sub("ki = 10.0", "ki = 0.0"), "controller.ki"),
+        "bad-range": (sub("range = [2.0, 12.0]", "range = [12.0, 2.0]"), "set_point.range"),
+        "not-toml": (sub("[string]", "[string"), "TOML"),
+    }
+    rows = []
+    for name, (edit, names) in files.items():
+        path = _rig_file(name, edit)
+        rows.append(Row(("analyze", path, "--N", "0"), ERR, names))
+        rows.append(Row(("rig", path), ERR, names))
+    quick = ("--N", "0", "--bound", "none", "--t-end", "20", "--cells", "20")
+    rows += [
+        Row(("analyze", "/nonexistent/rig.toml"), ERR, "rig file"),
+        Row(("analyze", "no-such-rig"), ERR, "shipped rig"),
+        Row(("analyze",), ERR, "RIG"),
+        Row(("analyze", "paper", "--omega0", "abc"), ERR, "omega0"),
+        Row(("analyze", "paper", "--omega0", "12:2:3"), ERR, "omega0"),
+        Row(("analyze", "paper", "--omega0", "-1"), ERR, "omega0"),
+        Row(("analyze", "paper", "--omega0", "nan"), ERR, "omega0"),
+        Row(("analyze", "paper", "--N", "50"), ERR, "N"),
+        Row(("analyze", "paper", "--cells", "3"), ERR, "cells"),
+        Row(("analyze", "paper", "--t-end", "0"), ERR, "t_end"),
+        Row(("analyze", "paper", "--bound", "exact"), ERR, "bound"),
+        Row(("analyze", "paper", "--workers", "0"), ERR, "workers"),
+        Row(("analyze", "paper", "--workers", "2", "--scheduler", "tcp://x:1"), ERR,
+            "scheduler"),
+        Row(("analyze", "paper", "--omega0", "5", *quick), OK),
+        Row(("rig", "--template"), OK),
+        Row(("rig", "deep"), OK),
+        Row(("rig",), OK),
+    ]
     return rows
 
 
