@@ -166,3 +166,21 @@ def test_unknown_section_and_bad_toml(tmp_path):
         load_rig("no-such-rig")
     with pytest.raises(ParameterError, match="does not exist"):
         load_rig(tmp_path / "missing.toml")
+
+
+def test_rig_explorer_frames_come_from_the_rig():
+    from drilltutor.explorers import rig_explorer
+    from drilltutor.explorers._rig import rig_frame
+    from drilltutor.hopf import critical_omega0
+
+    deep = load_rig("deep")
+    w_star = critical_omega0(*deep.point.gains, params=deep.params).omega0_critical
+    below = rig_frame("deep", 0.8 * w_star)
+    above = rig_frame("deep", 1.5 * w_star, kp_factor=1.0, ki_factor=1.0)
+    assert "linearised at" in below["summary"] and " unstable " in below["summary"]
+    assert " stable " in above["summary"]
+    t, z = below["data"][0]["x"], below["data"][0]["y"]
+    assert len(t) == len(z) > 100 and t[-1] >= 60.0
+    assert below["data"][1]["y"] == [0.8 * w_star] * 2
+    ex = rig_explorer()
+    assert [c.name for c in ex.controls] == ["rig", "omega0", "kp_factor", "ki_factor"]
