@@ -4,6 +4,11 @@ the assumptions of their proofs (item 1)."""
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -186,3 +191,48 @@ def test_eigen_recheck_of_a_nan_matrix_is_nan():
     X[0, 1] = np.inf
     assert np.isnan(min_eig(X)) and np.isnan(max_eig(X))
     assert decide("optimal", {"m": min_eig(X)}, 1e-6) == "inconclusive"
+
+
+# ---- item 5: no writable cache location: numba compiles without a cache ----
+
+_NO_LOCATOR = """
+import numba.core.caching as c
+c.CacheImpl._locator_classes = []  # as with a read-only install, home and NUMBA_CACHE_DIR
+from drilltutor.models import Filippov, simulate
+r = simulate(scheme=Filippov(cells=10, backend="numba"), t_end=1.0)
+print("ok", r.diverged)
+"""
+
+
+def _run_python(code: str, env_extra: dict) -> subprocess.CompletedProcess:
+    env = {**os.environ, **env_extra}
+    src = str(Path(__file__).resolve().parents[1] / "src")
+    env["PYTHONPATH"] = src + os.pathsep + env.get("PYTHONPATH", "")
+    return subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                          text=True, timeout=600)
+
+
+def test_simulate_without_any_cache_locator():
+    """numba's "cannot cache function ...: no locator available" (raised when the package
+    directory, the home cache and NUMBA_CACHE_DIR are all read-only) is not a failure."""
+    r = _run_python(_NO_LOCATOR, {})
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.split() == ["ok", "False"]
+
+
+def test_simulate_with_a_read_only_cache_dir(tmp_path):
+    """A read-only NUMBA_CACHE_DIR (a directory without write permission, or, for root who
+    writes anywhere, a path under a regular file that cannot be created)."""
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o500)
+    blocked = tmp_path / "a_file"
+    blocked.write_text("")
+    for cache in (ro / "cache", blocked / "cache"):
+        code = ("from drilltutor.models import Filippov, simulate\n"
+            "r = simulate(scheme=Filippov(cells=10, backend='numba'), t_end=1.0)\n"
+            "print('ok', r.diverged)\n")
+        r = _run_python(code, {"NUMBA_CACHE_DIR": str(cache)})
+        assert r.returncode == 0, r.stderr
+        assert r.stdout.split() == ["ok", "False"]
+    ro.chmod(0o700)

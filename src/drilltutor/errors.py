@@ -17,6 +17,7 @@ __all__ = [
     "ResourceLimitError",
     "SolverError",
     "AssumptionError",
+    "ParameterKeyError",
 ]
 
 
@@ -47,3 +48,10 @@ class AssumptionError(ParameterError):
     """The data lie outside the assumptions of the proof a method relies on (for example a
     certificate that uses the facts of a decreasing, convex friction law asked for a law
     that increases); the message names the assumption and a method that still applies."""
+
+
+class ParameterKeyError(DrilltutorError, KeyError):
+    """A name (a label, a key) is not one of those known (the message names it)."""
+
+    def __str__(self) -> str:  # KeyError quotes its message; keep the one line as written
+        return str(self.args[0]) if self.args else ""

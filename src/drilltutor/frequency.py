@@ -27,6 +27,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import brentq
 
+from .errors import ParameterError
 from .lumped import H_LPM, H_LPM2
 from .parameters import LumpedParameters, NormalizedParameters, as_normalized
 
@@ -63,7 +64,7 @@ def H_DPM_normalized(
     p = as_normalized(params)
     s = np.asarray(s, dtype=complex)
     if np.any(s == 0):
-        raise ValueError("s = 0 is a pole of H_DPM (integrator); use dpm_speed_dc_gain")
+        raise ParameterError("s = 0 is a pole of H_DPM (integrator); use dpm_speed_dc_gain")
     lam = np.sqrt(s * (s + p.gamma_t)) / p.c
     ch, sh = np.cosh(lam), np.sinh(lam)
     a1, g = p.alpha1, p.g
@@ -134,7 +135,7 @@ def _unwrapped_phase(H: NDArray, omega: NDArray) -> NDArray:
     ph = np.unwrap(np.angle(H))
     jumps = np.abs(np.diff(ph))
     if jumps.size and np.max(jumps) > np.pi / 2:
-        raise ValueError("frequency grid too coarse to unwrap the phase; use more points")
+        raise ParameterError("frequency grid too coarse to unwrap the phase; use more points")
     return np.degrees(ph)
 
 
@@ -162,7 +163,7 @@ def bode(fn, omega: ArrayLike, name: str = "H") -> BodeData:
 
 def _check_grid(w: NDArray) -> None:
     if w.ndim != 1 or w.size < 2 or np.any(w <= 0) or np.any(np.diff(w) <= 0):
-        raise ValueError("omega must be an increasing 1-D array of positive frequencies")
+        raise ParameterError("omega must be an increasing 1-D array of positive frequencies")
 
 
 def bode_from_response(response: ArrayLike, omega: ArrayLike, name: str = "H") -> BodeData:
@@ -186,9 +187,9 @@ def bode_from_response(response: ArrayLike, omega: ArrayLike, name: str = "H") -
     _check_grid(w)
     H = np.asarray(response, dtype=complex)
     if H.shape != w.shape:
-        raise ValueError(f"{name} must have one value per frequency")
+        raise ParameterError(f"{name} must have one value per frequency")
     if not np.all(np.isfinite(H)) or np.any(H == 0):
-        raise ValueError(f"{name} is not finite and nonzero on the frequency grid")
+        raise ParameterError(f"{name} is not finite and nonzero on the frequency grid")
     return BodeData(
         name=name,
         omega=w,

@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import validate
+from .errors import ParameterTypeError
 from .parameters import FrictionParameters
 
 __all__ = [
@@ -91,7 +92,7 @@ class FrictionLaw:
 
     def __post_init__(self) -> None:
         if not isinstance(self.params, FrictionParameters):
-            raise TypeError("params must be a FrictionParameters instance")
+            raise ParameterTypeError("params must be a FrictionParameters instance")
 
     @property
     def dmu(self) -> float:
@@ -264,7 +265,7 @@ def _fp(friction: FrictionParameters | None) -> FrictionParameters:
     if friction is None:
         return FrictionParameters()
     if not isinstance(friction, FrictionParameters):
-        raise TypeError("friction must be a FrictionParameters instance")
+        raise ParameterTypeError("friction must be a FrictionParameters instance")
     return friction
 
 

@@ -56,8 +56,20 @@ def as_limits(limits: Limits | None) -> Limits:
     -------
     Limits
         ``limits``, or :data:`DEFAULT_LIMITS`.
+
+    Raises
+    ------
+    ParameterTypeError
+        When ``limits`` is neither ``None`` nor a :class:`Limits`.
     """
-    return DEFAULT_LIMITS if limits is None else limits
+    if limits is None:
+        return DEFAULT_LIMITS
+    if not isinstance(limits, Limits):
+        from .errors import ParameterTypeError
+
+        raise ParameterTypeError(
+            f"limits must be a drilltutor.limits.Limits or None, got {type(limits).__name__}")
+    return limits
 
 
 def _bytes(n: float) -> str:

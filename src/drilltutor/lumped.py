@@ -28,7 +28,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import validate
-from .errors import ParameterError
+from .errors import ParameterError, ParameterTypeError
 from .friction import FrictionLaw
 from .limits import check as check_limits
 from .models._result import LimitCycleStats, limit_cycle_stats, stick_intervals_from_events
@@ -61,7 +61,7 @@ def _lp(lp: LumpedParameters | None) -> LumpedParameters:
     if lp is None:
         return LumpedParameters()
     if not isinstance(lp, LumpedParameters):
-        raise TypeError("lp must be a LumpedParameters instance")
+        raise ParameterTypeError("lp must be a LumpedParameters instance")
     return lp
 
 
@@ -83,7 +83,8 @@ def physical_gains(
         ``(Kp, Ki) = (kp, ki) / u_scale`` in N m s/rad and N m/rad.
     """
     kp, ki = validate.nonnegative("kp", kp), validate.finite("ki", ki)
-    p = normalize() if params is None else params
+    p = normalize() if validate.instance("params", params, NormalizedParameters) is None \
+        else params
     return kp / p.u_scale, ki / p.u_scale
 
 
@@ -210,7 +211,7 @@ def lpm2_transfer(lp: LumpedParameters | None = None) -> tuple[NDArray, NDArray]
     poles = lpm_poles(lp)
     dom = poles[:2]
     if np.max(np.abs(dom.imag)) > 0:
-        raise ValueError("the two dominant poles are not real; H_LPM2 keeps a real pair")
+        raise ParameterError("the two dominant poles are not real; H_LPM2 keeps a real pair")
     den2 = np.real(np.poly(dom))
     # speed DC gain of H_LPM: num(0) / (den(s)/s at 0)
     g_speed = num[-1] / den[-2]
@@ -494,6 +495,8 @@ def simulate_lumped(
     """
     pt = as_point(point)
     t_end = validate.positive("t_end", t_end)
+    if gains is not None and (not isinstance(gains, (tuple, list)) or len(gains) != 2):
+        raise ParameterTypeError("gains must be a pair (Kp, Ki) of physical gains or None")
     Kp, Ki = physical_gains(pt.kp, pt.ki, params) if gains is None else gains
     Kp, Ki = validate.finite("Kp", Kp), validate.finite("Ki", Ki)
     if Kp < 0:
@@ -508,6 +511,7 @@ def simulate_lumped(
         hint="lower n_out",
     )
     fp = FrictionParameters() if friction is None else friction
+    validate.instance("friction", fp, FrictionParameters)
     loop = _Loop(_lp(lp), FrictionLaw(fp), pt.omega0, Kp, Ki, bool(linear))
     tt, Y, M, events = _integrate(loop, y, t_end, n_out, validate.positive("rtol", rtol))
     stuck = M == 0

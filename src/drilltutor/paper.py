@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 from types import MappingProxyType
 
+from .errors import ParameterKeyError
+
 __all__ = ["PRINTED", "LABELS", "ref", "printed_digits", "agrees_to_printed", "AGREE_REL_TOL"]
 
 PRINTED = MappingProxyType(
@@ -153,7 +155,7 @@ def ref(label: str) -> str:
     try:
         return LABELS[label]
     except KeyError:
-        raise KeyError(f"unknown paper label {label!r}") from None
+        raise ParameterKeyError(f"unknown paper label {label!r}") from None
 
 
 def printed_digits(value: float) -> int:

@@ -19,7 +19,7 @@ from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import Executor, as_completed
 from typing import Any, TypeVar
 
-__all__ = ["map_jobs"]
+__all__ = ["map_jobs", "check_executor"]
 
 J = TypeVar("J")
 R = TypeVar("R")
@@ -57,6 +57,7 @@ def map_jobs(
     """
     from tqdm.auto import tqdm
 
+    check_executor(executor)
     job_list: Sequence[J] = list(jobs)
     bar = tqdm(total=len(job_list), disable=not progress, desc=desc)
     try:
@@ -79,3 +80,25 @@ def map_jobs(
         return results
     finally:
         bar.close()
+
+
+def check_executor(executor: object) -> None:
+    """Refuse (one line) an ``executor`` that is neither ``None`` nor an executor.
+
+    Parameters
+    ----------
+    executor : object
+        ``None`` or an object with a callable ``submit`` (a ``concurrent.futures``
+        executor or a ``dask.distributed`` client's ``get_executor()``).
+
+    Raises
+    ------
+    ParameterTypeError
+        Otherwise.
+    """
+    if executor is None or callable(getattr(executor, "submit", None)):
+        return
+    from .errors import ParameterTypeError
+
+    raise ParameterTypeError("executor must be None or a concurrent.futures.Executor (with "
+                             f"a submit method), got {type(executor).__name__}")

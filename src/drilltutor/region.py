@@ -194,6 +194,13 @@ def two_sided_map(
     form = _v.choice("form", form, FORMS)
     mu = _v.nonnegative("mu", mu)
     kp_arr, ki_arr = _grid(kps, kis)
+    from .lmi import check_size
+    from .parallel import check_executor
+
+    check_executor(executor)
+    # the whole map before any work: one Theorem 1 LMI per cell (the exact region is cheap)
+    check_size(f"two-sided map, Theorem 1 LMI (N = {N})", 2 * (N + 1) + 4, 1,
+               count=kp_arr.size * ki_arr.size)
     if exact is None:
         exact = exact_region(kp_arr, ki_arr, mu=mu, params=p, executor=executor,
                              progress=progress)

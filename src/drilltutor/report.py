@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 
 from . import experiments as X
+from .errors import ParameterError
 from .experiments import Resolution, resolution
 from .paper import AGREE_REL_TOL as AGREE_REL_TOL
 from .paper import PRINTED
@@ -569,7 +570,7 @@ def _error_entries(name: str, exc: BaseException) -> tuple[PaperComparison, ...]
 def _run_item(name: str, quick: bool) -> ItemResult:
     """Run one item (top level, picklable); exceptions become error entries."""
     if name not in ITEMS:
-        raise ValueError(f"unknown item {name!r}; choose from {tuple(ITEMS)}")
+        raise ParameterError(f"unknown item {name!r}; choose from {tuple(ITEMS)}")
     func = ITEMS[name][0]
     t0 = time.perf_counter()
     try:
@@ -611,7 +612,7 @@ def run_items(
     names = list(ITEMS) if names is None else list(names)
     for n in names:
         if n not in ITEMS:
-            raise ValueError(f"unknown item {n!r}; choose from {tuple(ITEMS)}")
+            raise ParameterError(f"unknown item {n!r}; choose from {tuple(ITEMS)}")
     if executor is None:
         it = (_run_item(n, bool(quick)) for n in names)
     else:

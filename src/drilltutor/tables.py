@@ -15,6 +15,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
 from types import MappingProxyType
 
+from .errors import ParameterError
 from .paper import PRINTED
 from .parameters import (
     FrictionParameters,
@@ -321,14 +322,14 @@ def table(rows: Sequence[Sequence[object]] | Mapping[str, Sequence[object]], *,
         cols = list(rows)
         n = {len(v) for v in rows.values()}
         if len(n) > 1:
-            raise ValueError("every column must have the same length")
+            raise ParameterError("every column must have the same length")
         body = list(zip(*rows.values(), strict=True))
         data = [tuple(cols), *body]
     else:
         data = [tuple(r) for r in rows]
     if not data or not data[0]:
-        raise ValueError("rows must start with a non-empty header row")
+        raise ParameterError("rows must start with a non-empty header row")
     for k, r in enumerate(data):
         if len(r) != len(data[0]):
-            raise ValueError(f"row {k} has {len(r)} cells, the header has {len(data[0])}")
+            raise ParameterError(f"row {k} has {len(r)} cells, the header has {len(data[0])}")
     return Table(tuple(data), caption)

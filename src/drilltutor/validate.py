@@ -18,6 +18,7 @@ import numpy as np
 from .errors import ParameterError, ParameterTypeError
 
 __all__ = [
+    "instance",
     "real",
     "finite",
     "positive",
@@ -32,6 +33,38 @@ __all__ = [
 
 def _type_name(value: Any) -> str:
     return type(value).__name__
+
+
+def instance(name: str, value: Any, kind: type | tuple[type, ...], *,
+             allow_none: bool = True) -> Any:
+    """``value`` if it is an instance of ``kind`` (or ``None`` when allowed), else refused.
+
+    Parameters
+    ----------
+    name
+        Parameter name (for the message).
+    value
+        The value.
+    kind
+        The class (or classes) wanted.
+    allow_none
+        Whether ``None`` (the default of most such parameters) is accepted.
+
+    Returns
+    -------
+    object
+        ``value``.
+
+    Raises
+    ------
+    ParameterTypeError
+        One line naming the parameter, the class wanted and the one given.
+    """
+    if (value is None and allow_none) or isinstance(value, kind):
+        return value
+    kinds = kind if isinstance(kind, tuple) else (kind,)
+    wanted = " or ".join(k.__name__ for k in kinds) + (" or None" if allow_none else "")
+    raise ParameterTypeError(f"{name} must be {wanted}, got {_type_name(value)}")
 
 
 def real(name: str, value: Any) -> float:

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from .errors import ParameterError, ParameterTypeError
 from .plots.kernelfree import Control, KernelFreeFigure, build
 
 if TYPE_CHECKING:  # heavy imports stay out of `import drilltutor.widgets`
@@ -59,7 +60,7 @@ def _layout(xtitle: str, ytitle: str, **extra: Any) -> dict[str, Any]:
 def _grid(values: Sequence[float], default: float, name: str) -> tuple[tuple[float, ...], int]:
     vals = tuple(float(v) for v in values)
     if not vals or not all(np.isfinite(vals)):
-        raise ValueError(f"{name} must be a non-empty list of finite numbers")
+        raise ParameterError(f"{name} must be a non-empty list of finite numbers")
     k = int(np.argmin(np.abs(np.asarray(vals) - default)))
     return vals, k
 
@@ -180,7 +181,7 @@ def explore_lumped(
     ki = finite("ki", ki)
     t_end = positive("t_end", t_end)
     if len(oms) * len(kps) > 60:
-        raise ValueError("omega0 x kp may hold at most 60 runs (page weight)")
+        raise ParameterError("omega0 x kp may hold at most 60 runs (page weight)")
     jobs = [(o, k, ki, t_end) for o in oms for k in kps]
     runs = dict(zip(jobs, map_jobs(_lumped_job, jobs, executor=executor, progress=False),
                     strict=True))
@@ -244,10 +245,10 @@ def explore_legendre(
     names = tuple(names or TEST_FUNCTIONS)
     for n in names:
         if n not in TEST_FUNCTIONS:
-            raise ValueError(f"names must be among {sorted(TEST_FUNCTIONS)}, got {n!r}")
+            raise ParameterError(f"names must be among {sorted(TEST_FUNCTIONS)}, got {n!r}")
     orders = tuple(int(n) for n in N)
     if not orders or min(orders) < 0 or max(orders) > 40:
-        raise ValueError("N must be orders between 0 and 40")
+        raise ParameterError("N must be orders between 0 and 40")
     xs = np.linspace(0.0, 1.0, 161)
     n_max = max(orders)
     L = shifted_legendre_all(n_max, xs)
@@ -325,12 +326,12 @@ def explore_bound_gains(
         marked on the axis floor, never drawn as a value.
     """
     if not curves:
-        raise ValueError("curves must hold at least one BoundCurve")
+        raise ParameterError("curves must hold at least one BoundCurve")
     keys = tuple(sorted(float(k) for k in curves))
     by_key = {float(k): c for k, c in curves.items()}
     params = {c.parameter for c in by_key.values()}
     if len(params) != 1:
-        raise ValueError(f"every curve must run along the same parameter, got {sorted(params)}")
+        raise ParameterError(f"every curve must run along the same parameter, got {sorted(params)}")
     param = params.pop()
     paper = {"kp": 1e-3, "ki": 10.0, "omega0": 5.0, "N": 5.0}
     _, k0 = _grid(keys, paper.get(key, keys[0]) if default is None else default, key)
@@ -397,12 +398,13 @@ def figure_png(fig: Figure, dpi: int = 110) -> bytes:
     from matplotlib.figure import Figure
 
     if not isinstance(fig, Figure):
-        raise TypeError(f"plot function must return a matplotlib Figure, got {type(fig).__name__}")
+        raise ParameterTypeError(
+            f"plot function must return a matplotlib Figure, got {type(fig).__name__}")
     for ax in fig.axes:
         for line in ax.get_lines():
             y = np.asarray(line.get_ydata(), dtype=float)
             if y.size and not np.any(np.isfinite(y)):
-                raise ValueError(f"line {line.get_label()!r} has no finite value to draw")
+                raise ParameterError(f"line {line.get_label()!r} has no finite value to draw")
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")
     return buf.getvalue()
@@ -438,12 +440,12 @@ def interactive_figure(
     from IPython.display import HTML, Image, display
 
     if not callable(plot_fn):
-        raise TypeError("plot_fn must be callable")
+        raise ParameterTypeError("plot_fn must be callable")
     if not controls:
-        raise ValueError("controls must name at least one widget")
+        raise ParameterError("controls must name at least one widget")
     for name, w in controls.items():
         if not hasattr(w, "value"):
-            raise TypeError(f"control {name!r} has no value")
+            raise ParameterTypeError(f"control {name!r} has no value")
         if hasattr(w, "continuous_update"):
             w.continuous_update = continuous_update
 

@@ -17,7 +17,7 @@ import sys
 from collections.abc import Sequence
 from typing import NoReturn
 
-__all__ = ["main", "build_parser", "EXIT_ERROR", "EXIT_INTERRUPTED"]
+__all__ = ["main", "build_parser", "join_negative_values", "EXIT_ERROR", "EXIT_INTERRUPTED"]
 
 _GROUPS = ("params", "simulate", "linear", "practical", "reproduce", "spectrum", "hopf", "region")
 
@@ -100,6 +100,46 @@ def _run(args: argparse.Namespace) -> int:
     return int(result.get("_exit_code", 0))
 
 
+def _is_negative_number(token: str) -> bool:
+    """Whether ``token`` is a negative number in any spelling (``-1e-3``, ``-.5``, ``-inf``)."""
+    if not token.startswith("-") or token.startswith("--"):
+        return False
+    try:
+        float(token)
+    except ValueError:
+        return False
+    return True
+
+
+def join_negative_values(argv: Sequence[str]) -> list[str]:
+    """``--flag -1e-3`` written as ``--flag=-1e-3``: argparse takes a token that starts with
+    ``-`` and is not a plain decimal (``-1e-3``, ``-inf``) for an option, and refuses the flag
+    ("expected one argument").
+
+    Parameters
+    ----------
+    argv
+        The command-line arguments.
+
+    Returns
+    -------
+    list of str
+        The arguments with every ``--option NEGATIVE_NUMBER`` pair joined by ``=``.
+    """
+    out: list[str] = []
+    i = 0
+    while i < len(argv):
+        a = argv[i]
+        if (a.startswith("--") and "=" not in a and len(a) > 2 and i + 1 < len(argv)
+                and _is_negative_number(argv[i + 1])):
+            out.append(f"{a}={argv[i + 1]}")
+            i += 2
+            continue
+        out.append(a)
+        i += 1
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``drilltutor`` console script.
 
@@ -114,7 +154,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         0 on success, 2 for any refused input or failed run (one line on stderr), 130 after
         Ctrl-C, 1 when ``reproduce`` recorded failed items.
     """
-    argv = list(sys.argv[1:] if argv is None else argv)
+    argv = join_negative_values(list(sys.argv[1:] if argv is None else argv))
     debug = "--debug" in argv
     command = next((a for a in argv if not a.startswith("-")), "")
     try:

@@ -45,9 +45,49 @@ def _best(args: argparse.Namespace) -> dict:
     return out
 
 
+#: The options of the paper's procedure, meaningless with ``--best`` (which picks its own),
+#: with their defaults (``None`` in the parser, so that a given one is told from a default).
+PROCEDURE_DEFAULTS = {"tau0": None, "form": "printed", "which_eps": "printed",
+                      "sectors": "paper", "search": "paper", "t_min": None, "t_max": None}
+
+
+def _refuse_unstable(args: argparse.Namespace) -> None:
+    """Refuse, before any LMI, a PI loop whose linear part is unstable.
+
+    With ``T = T0`` (inside every sector set) the LMI of Theorem 2 asks the linear loop of
+    the paper's Eq. (10) to enter a bounded level set: no bound exists when its exact
+    spectrum has a root with ``Re s >= 0``, and the search would run hundreds of solves to
+    find that out.  The exact verdict takes a fraction of a second (skipped where it would
+    not, ``|ki|`` beyond the contour limit).
+    """
+    from ..errors import DrilltutorError
+    from ..parameters import normalize
+    from ..spectrum import spectral_verdict
+
+    if args.ki == 0 or args.kp < 0:
+        return  # refused by the library with its own message
+    try:
+        v = spectral_verdict(normalize(), args.kp, args.ki, locate=False)
+    except DrilltutorError:
+        return
+    if not v.stable:
+        raise ValueError(f"the PI loop kp = {args.kp:g}, ki = {args.ki:g} is unstable (its exact "
+                         "spectrum has a root with Re s >= 0; see 'drilltutor spectrum'): "
+                         "Theorem 2 has no bound there")
+
+
 def _run(args: argparse.Namespace) -> dict:
+    given = [k for k in PROCEDURE_DEFAULTS if getattr(args, k) is not None]
+    if args.best and given:
+        flags = ", ".join("--" + k.replace("_", "-") for k in given)
+        raise ValueError(f"--best picks its own method, tau0 and form: it cannot be "
+                         f"combined with {flags}")
+    _refuse_unstable(args)
     if args.best:
         return _best(args)
+    for k, v in PROCEDURE_DEFAULTS.items():
+        if getattr(args, k) is None:
+            setattr(args, k, v)
     from ..paper import PRINTED
     from ..practical import PAPER, practical_bound
 
@@ -91,15 +131,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_gains(p, convention=False)
     p.add_argument("--tau0", type=float, default=None,
                    help="fixed tau0 (default: searched over (0, 2 mu_max))")
-    p.add_argument("--form", choices=FORMS, default="printed",
+    p.add_argument("--form", choices=FORMS, default=None,
                    help="printed (the paper's Eq. (27), the default: the paper's procedure) "
                         "or rigorous (V' <= -tau0 (V - Vmax): a proof)")
-    p.add_argument("--which-eps", dest="which_eps", choices=EPS_CHOICES, default="printed",
-                   help="printed: step 4's eps_P (bounds |z1~|); eps1: the paper's Eq. (17) "
-                        "(bounds ||X~||_H)")
-    p.add_argument("--sectors", choices=SECTOR_SETS, default="paper",
-                   help="paper: the paper's Lemma 3; stick: valid during stick phases")
-    p.add_argument("--search", choices=TAU0_SEARCHES, default="paper",
+    p.add_argument("--which-eps", dest="which_eps", choices=EPS_CHOICES, default=None,
+                   help="printed (the default): step 4's eps_P (bounds |z1~|); eps1: the "
+                        "paper's Eq. (17) (bounds ||X~||_H)")
+    p.add_argument("--sectors", choices=SECTOR_SETS, default=None,
+                   help="paper: the paper's Lemma 3 (the default); stick: valid during stick "
+                        "phases")
+    p.add_argument("--search", choices=TAU0_SEARCHES, default=None,
                    help="tau0 search: paper (2 mu_max 0.99^k, the default) or optimal")
     p.add_argument("--t-min", dest="t_min", type=float, default=None, help="T_min [N m]")
     p.add_argument("--t-max", dest="t_max", type=float, default=None, help="T_max [N m]")

@@ -10,6 +10,8 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import ParameterError
+
 __all__ = ["Feedback", "check_number", "check_matrix", "check_certificate"]
 
 _SIGNS = {">0": "positive definite", "<0": "negative definite",
@@ -202,11 +204,11 @@ def check_certificate(
         failing condition and its offending eigenvalue.
     """
     if not conditions:
-        raise ValueError("conditions must name at least one matrix inequality")
+        raise ParameterError("conditions must name at least one matrix inequality")
     margins = []
     for label, item in conditions.items():
         if not (isinstance(item, tuple) and len(item) == 2 and item[1] in _SIGNS):
-            raise ValueError(f"condition {label!r} must be (matrix, sign) with sign in "
+            raise ParameterError(f"condition {label!r} must be (matrix, sign) with sign in "
                              f"{sorted(_SIGNS)}")
         m = _matrix(item[0], label)
         if isinstance(m, Feedback):

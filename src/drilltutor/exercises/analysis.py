@@ -16,6 +16,7 @@ import math
 
 import numpy as np
 
+from ..errors import ParameterError, ParameterTypeError
 from ..parameters import NormalizedParameters, kp_delay_bound, mu_max, normalize
 from ._core import Feedback, check_certificate, check_matrix, check_number
 
@@ -43,7 +44,7 @@ def _params(params: NormalizedParameters | None) -> NormalizedParameters:
 
 def _order(N: int) -> int:
     if isinstance(N, bool) or not isinstance(N, (int, np.integer)) or N < 0:
-        raise ValueError(f"N must be an integer >= 0, got {N!r}")
+        raise ParameterError(f"N must be an integer >= 0, got {N!r}")
     return int(N)
 
 
@@ -330,7 +331,7 @@ def check_x_bound(v_max: float, eps1: float, answer: float) -> Feedback:
     Feedback
     """
     if not (v_max > 0 and eps1 > 0):
-        raise ValueError(f"v_max and eps1 must be > 0, got {v_max!r}, {eps1!r}")
+        raise ParameterError(f"v_max and eps1 must be > 0, got {v_max!r}, {eps1!r}")
     return check_number(answer, math.sqrt(v_max / eps1), rtol=1e-6, name="X_bound")
 
 
@@ -362,9 +363,10 @@ def check_sector_condition(theta: float, torque: float, condition: str, answer: 
     from .. import practical as pr
 
     if condition not in _CONDITIONS:
-        raise ValueError(f"condition must be one of {', '.join(_CONDITIONS)}, got {condition!r}")
+        raise ParameterError(
+            f"condition must be one of {', '.join(_CONDITIONS)}, got {condition!r}")
     if not isinstance(answer, (bool, np.bool_)):
-        raise TypeError(f"answer must be True or False, got {answer!r}")
+        raise ParameterTypeError(f"answer must be True or False, got {answer!r}")
     fr = _params(params).friction
     residuals = pr.sector_residuals(float(theta), float(torque), fr.T_min, fr.T_max)
     residual = float(residuals[condition])

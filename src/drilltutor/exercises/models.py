@@ -16,6 +16,7 @@ import math
 
 import numpy as np
 
+from ..errors import ParameterError
 from ..parameters import FrictionParameters, NormalizedParameters, mu_max, normalize
 from ._core import Feedback, check_number
 
@@ -62,7 +63,7 @@ def friction_slope(omega0: float, friction: FrictionParameters | None = None) ->
 
     w = float(omega0)
     if not math.isfinite(w) or abs(w) <= 1e-5:
-        raise ValueError(f"omega0 must be a finite non-zero speed, got {omega0}")
+        raise ParameterError(f"omega0 must be a finite non-zero speed, got {omega0}")
     return float(FrictionLaw(_friction(friction)).dT(w))
 
 
@@ -112,7 +113,7 @@ def check_coulomb_speed(answer: float, percent: float = 1.0,
     p = float(percent)
     top = 100.0 * (fp.mu_sb - fp.mu_cb) / fp.mu_cb
     if not (0.0 < p < top):
-        raise ValueError(f"percent must be in (0, {top:.4g}), got {percent}")
+        raise ParameterError(f"percent must be in (0, {top:.4g}), got {percent}")
     tmin = T_min(fp)
 
     def excess(theta: float) -> float:
@@ -159,7 +160,7 @@ def _lumped_critical(kp: float, ki: float) -> float:
     margin = np.array([stability_margin(Kp, Ki, w) for w in grid])
     unstable = np.flatnonzero(margin >= 0.0)
     if unstable.size == 0 or unstable[-1] == grid.size - 1:
-        raise ValueError("no loss of stability of the lumped loop for 0.25 <= Omega0 <= 40")
+        raise ParameterError("no loss of stability of the lumped loop for 0.25 <= Omega0 <= 40")
     k = unstable[-1]
     return brentq(lambda w: stability_margin(Kp, Ki, w), grid[k], grid[k + 1], xtol=1e-10)
 

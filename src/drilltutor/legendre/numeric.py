@@ -23,6 +23,8 @@ import numbers
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..errors import ParameterError, ParameterTypeError
+
 __all__ = [
     "check_order",
     "shifted_legendre",
@@ -54,20 +56,20 @@ def check_order(N: int, name: str = "N") -> int:
         ``int(N)``, ``>= 0``.
     """
     if isinstance(N, bool) or not isinstance(N, numbers.Integral):
-        raise TypeError(f"{name} must be a non-negative integer, got {N!r}")
+        raise ParameterTypeError(f"{name} must be a non-negative integer, got {N!r}")
     if N < 0:
-        raise ValueError(f"{name} must be >= 0, got {N}")
+        raise ParameterError(f"{name} must be >= 0, got {N}")
     return int(N)
 
 
 def _check_real(name: str, value: float, *, nonneg: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a real number, got {value!r}")
+        raise ParameterTypeError(f"{name} must be a real number, got {value!r}")
     value = float(value)
     if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value}")
+        raise ParameterError(f"{name} must be finite, got {value}")
     if nonneg and value < 0:
-        raise ValueError(f"{name} must be >= 0, got {value}")
+        raise ParameterError(f"{name} must be >= 0, got {value}")
     return value
 
 
@@ -249,7 +251,7 @@ def gauss_nodes(n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         Nodes in ``(0, 1)`` and weights summing to 1, each shape ``(n,)``.
     """
     if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
-        raise ValueError(f"n must be an integer >= 1, got {n!r}")
+        raise ParameterError(f"n must be an integer >= 1, got {n!r}")
     y, w = np.polynomial.legendre.leggauss(int(n))
     return 0.5 * (y + 1.0), 0.5 * w
 

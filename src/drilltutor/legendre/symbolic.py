@@ -38,6 +38,7 @@ from typing import Literal
 
 import sympy
 
+from ..errors import ParameterError, ParameterTypeError
 from .numeric import check_order
 
 __all__ = [
@@ -76,24 +77,25 @@ Reading = Literal["defTheo", "appendix"]
 def _check_param(name: str, value, *, nonneg: bool = False) -> sympy.Expr:
     """Accept a finite real number or a sympy expression; return a sympy object."""
     if isinstance(value, bool):
-        raise TypeError(f"{name} must be a real number or a sympy expression, got {value!r}")
+        raise ParameterTypeError(
+            f"{name} must be a real number or a sympy expression, got {value!r}")
     if isinstance(value, sympy.Basic):
         if value.has(sympy.nan, sympy.zoo, sympy.oo, -sympy.oo):
-            raise ValueError(f"{name} must be finite, got {value}")
+            raise ParameterError(f"{name} must be finite, got {value}")
         if value.is_number:
             if value.is_real is False:
-                raise ValueError(f"{name} must be real, got {value}")
+                raise ParameterError(f"{name} must be real, got {value}")
             if nonneg and bool(value < 0):
-                raise ValueError(f"{name} must be >= 0, got {value}")
+                raise ParameterError(f"{name} must be >= 0, got {value}")
         return value
     if isinstance(value, numbers.Real):
         v = float(value)
         if not math.isfinite(v):
-            raise ValueError(f"{name} must be finite, got {value}")
+            raise ParameterError(f"{name} must be finite, got {value}")
         if nonneg and v < 0:
-            raise ValueError(f"{name} must be >= 0, got {value}")
+            raise ParameterError(f"{name} must be >= 0, got {value}")
         return sympy.Integer(int(value)) if isinstance(value, numbers.Integral) else sympy.Float(v)
-    raise TypeError(f"{name} must be a real number or a sympy expression, got {value!r}")
+    raise ParameterTypeError(f"{name} must be a real number or a sympy expression, got {value!r}")
 
 
 # --------------------------------------------------------------------------- polynomials
@@ -359,7 +361,7 @@ def _lemma_rhs_ansatz(N: int, c, gamma_t) -> sympy.ImmutableMatrix:
 
 def _check_method(method: str) -> str:
     if method not in ("ibp", "ansatz"):
-        raise ValueError(f"method must be 'ibp' or 'ansatz', got {method!r}")
+        raise ParameterError(f"method must be 'ibp' or 'ansatz', got {method!r}")
     return method
 
 
@@ -471,7 +473,7 @@ def printed_lemma_matrices(
     c = _check_param("c", c)
     gamma_t = _check_param("gamma_t", gamma_t, nonneg=True)
     if reading not in ("defTheo", "appendix"):
-        raise ValueError(f"reading must be 'defTheo' or 'appendix', got {reading!r}")
+        raise ParameterError(f"reading must be 'defTheo' or 'appendix', got {reading!r}")
     ell = printed_ell(N)
     Lam = sympy.Matrix([[c, 0], [0, -c]])
     blocks = ell if reading == "defTheo" else ell.T
@@ -512,7 +514,7 @@ def lambdify_lemma_matrices(N: int, which: str = "derived"):
     """
     N = check_order(N)
     if which not in ("derived", "defTheo", "appendix"):
-        raise ValueError(f"which must be 'derived', 'defTheo' or 'appendix', got {which!r}")
+        raise ParameterError(f"which must be 'derived', 'defTheo' or 'appendix', got {which!r}")
     return _lambdified(N, which)
 
 
@@ -560,7 +562,7 @@ def lemma_identity_residual(
 def _as_poly(f) -> sympy.Poly | None:
     expr = sympy.sympify(f)
     if expr.free_symbols - {x}:
-        raise ValueError(f"f must depend on x only, got free symbols {expr.free_symbols}")
+        raise ParameterError(f"f must depend on x only, got free symbols {expr.free_symbols}")
     if expr.is_polynomial(x):
         return sympy.Poly(expr, x)
     return None
@@ -619,10 +621,10 @@ def bessel_gap(f, N: int, R=None) -> sympy.Expr:
     if isinstance(f, sympy.MatrixBase):
         m = f.shape[0]
         if f.shape[1] != 1:
-            raise ValueError(f"f must be a column vector, got shape {f.shape}")
+            raise ParameterError(f"f must be a column vector, got shape {f.shape}")
         R = sympy.eye(m) if R is None else sympy.Matrix(R)
         if R.shape != (m, m) or R != R.T:
-            raise ValueError(f"R must be a symmetric {m}x{m} matrix")
+            raise ParameterError(f"R must be a symmetric {m}x{m} matrix")
         coef = [legendre_coefficients(f[i], N) for i in range(m)]
         total = sympy.Integer(0)
         for i in range(m):
@@ -633,7 +635,7 @@ def bessel_gap(f, N: int, R=None) -> sympy.Expr:
                 total += R[i, j] * (_inner(f[i], f[j]) - proj)
         return sympy.simplify(total)
     if R is not None:
-        raise ValueError("R is only used with a vector-valued f (a sympy column Matrix)")
+        raise ParameterError("R is only used with a vector-valued f (a sympy column Matrix)")
     X = legendre_coefficients(f, N)
     return sympy.simplify(_inner(f, f) - sum((2 * k + 1) * X[k] ** 2 for k in range(N + 1)))
 
@@ -659,7 +661,8 @@ def bessel_tail(f, N: int) -> sympy.Expr:
     N = check_order(N)
     p = _as_poly(f)
     if p is None:
-        raise TypeError("bessel_tail needs a polynomial f (the tail of a general f is infinite)")
+        raise ParameterTypeError(
+            "bessel_tail needs a polynomial f (the tail of a general f is infinite)")
     d = p.degree() if not p.is_zero else 0
     if d <= N:
         return sympy.Integer(0)

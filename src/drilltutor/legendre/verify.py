@@ -23,6 +23,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ..errors import ParameterError, ParameterTypeError
 from .numeric import _check_real, check_order, gauss_nodes, lemma_matrices, shifted_legendre_all
 from .symbolic import lambdify_lemma_matrices
 
@@ -61,7 +62,7 @@ def _check_rng(rng) -> np.random.Generator:
         return np.random.default_rng(rng)
     if isinstance(rng, np.random.Generator):
         return rng
-    raise TypeError(f"rng must be None, an int seed or a numpy Generator, got {rng!r}")
+    raise ParameterTypeError(f"rng must be None, an int seed or a numpy Generator, got {rng!r}")
 
 
 def lemma_matrices_from(
@@ -85,7 +86,7 @@ def lemma_matrices_from(
     if source == "numeric":
         return lemma_matrices(N, c, gamma_t)
     if source not in MATRIX_SOURCES:
-        raise ValueError(f"source must be one of {MATRIX_SOURCES}, got {source!r}")
+        raise ParameterError(f"source must be one of {MATRIX_SOURCES}, got {source!r}")
     which = "derived" if source == "symbolic" else source
     mats = lambdify_lemma_matrices(N, which)(c, gamma_t)
     return tuple(np.asarray(m, dtype=float) for m in mats)
@@ -350,11 +351,11 @@ def step_function(breaks: ArrayLike, values: ArrayLike, name: str = "step") -> P
     br = np.sort(np.asarray(breaks, dtype=float))
     vals = np.asarray(values, dtype=float)
     if vals.shape != (br.size + 1,):
-        raise ValueError("values must have one more entry than breaks")
+        raise ParameterError("values must have one more entry than breaks")
     if br.size and (br[0] <= 0.0 or br[-1] >= 1.0):
-        raise ValueError("breaks must lie strictly inside (0, 1)")
+        raise ParameterError("breaks must lie strictly inside (0, 1)")
     if not (np.all(np.isfinite(br)) and np.all(np.isfinite(vals))):
-        raise ValueError("breaks and values must be finite")
+        raise ParameterError("breaks and values must be finite")
 
     def f(xs):
         return vals[np.searchsorted(br, xs, side="right")]
@@ -377,7 +378,7 @@ def random_step_function(rng=None, n_pieces: int = 5) -> PiecewiseFunction:
     """
     rng = _check_rng(rng)
     if check_order(n_pieces, "n_pieces") < 1:
-        raise ValueError("n_pieces must be >= 1")
+        raise ParameterError("n_pieces must be >= 1")
     br = np.sort(rng.uniform(0.05, 0.95, size=n_pieces - 1))
     return step_function(br, rng.normal(size=n_pieces), name="random step")
 
@@ -435,7 +436,7 @@ def named_test_function(name: str) -> PiecewiseFunction:
         The test function.
     """
     if name not in TEST_FUNCTIONS:
-        raise ValueError(f"name must be one of {sorted(TEST_FUNCTIONS)}, got {name!r}")
+        raise ParameterError(f"name must be one of {sorted(TEST_FUNCTIONS)}, got {name!r}")
     return TEST_FUNCTIONS[name]
 
 
@@ -466,12 +467,12 @@ def legendre_coefficients_numeric(
     """
     N = check_order(N)
     if not isinstance(f, PiecewiseFunction):
-        raise TypeError("f must be a PiecewiseFunction (see step_function, TEST_FUNCTIONS)")
+        raise ParameterTypeError("f must be a PiecewiseFunction (see step_function)")
     n = max(64, N + 32) if n_per_piece is None else n_per_piece
     xs, ws = _composite_nodes(f, n)
     vals = f(xs)
     if not np.all(np.isfinite(vals)):
-        raise ValueError(f"f ({f.name}) returned non-finite values")
+        raise ParameterError(f"f ({f.name}) returned non-finite values")
     X = shifted_legendre_all(N, xs) @ (ws * vals)
     return X, float(ws @ vals**2)
 
@@ -672,23 +673,23 @@ def lemma_residual_along(
     ts = np.asarray(times, dtype=float)
     ch = np.asarray(chi, dtype=float)
     if xs.ndim != 1 or xs.size < 3 or np.any(np.diff(xs) <= 0):
-        raise ValueError("x must be a strictly increasing 1-D grid with >= 3 points")
+        raise ParameterError("x must be a strictly increasing 1-D grid with >= 3 points")
     if not (math.isclose(xs[0], 0.0, abs_tol=1e-14) and math.isclose(xs[-1], 1.0)):
-        raise ValueError("x must start at 0 and end at 1 (X_k integrates over [0, 1])")
+        raise ParameterError("x must start at 0 and end at 1 (X_k integrates over [0, 1])")
     if ts.ndim != 1 or ts.size < 3 or np.any(np.diff(ts) <= 0):
-        raise ValueError("times must be strictly increasing with >= 3 samples")
+        raise ParameterError("times must be strictly increasing with >= 3 samples")
     if ch.shape != (ts.size, xs.size, 2):
         want = (ts.size, xs.size, 2)
-        raise ValueError(f"chi must have shape (n_t, n_x, 2) = {want}, got {ch.shape}")
+        raise ParameterError(f"chi must have shape (n_t, n_x, 2) = {want}, got {ch.shape}")
     if not np.all(np.isfinite(ch)):
-        raise ValueError("chi must be finite")
+        raise ParameterError("chi must be finite")
     c0 = ch[:, 0, :] if chi0 is None else np.asarray(chi0, dtype=float)
     c1 = ch[:, -1, :] if chi1 is None else np.asarray(chi1, dtype=float)
     for name, v in (("chi0", c0), ("chi1", c1)):
         if v.shape != (ts.size, 2):
-            raise ValueError(f"{name} must have shape (n_t, 2), got {v.shape}")
+            raise ParameterError(f"{name} must have shape (n_t, 2), got {v.shape}")
     if quadrature not in ("simpson", "trapezoid"):
-        raise ValueError(f"quadrature must be 'simpson' or 'trapezoid', got {quadrature!r}")
+        raise ParameterError(f"quadrature must be 'simpson' or 'trapezoid', got {quadrature!r}")
     rule = simpson if quadrature == "simpson" else trapezoid
     basis = shifted_legendre_all(N, xs)  # (N+1, n_x)
     integrand = basis[None, :, :, None] * ch[:, None, :, :]  # (n_t, N+1, n_x, 2)

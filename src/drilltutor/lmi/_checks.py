@@ -96,7 +96,8 @@ def lmi_estimate(n: int, n_blocks: int = 1) -> tuple[float, float]:
     return memory, seconds
 
 
-def check_size(what: str, n: int, n_blocks: int = 1, limits: Limits | None = None) -> None:
+def check_size(what: str, n: int, n_blocks: int = 1, limits: Limits | None = None,
+               count: int = 1) -> None:
     """Refuse an LMI beyond the limits (one line with the estimate and the limit).
 
     Parameters
@@ -107,11 +108,18 @@ def check_size(what: str, n: int, n_blocks: int = 1, limits: Limits | None = Non
         See :func:`lmi_estimate`.
     limits
         ``drilltutor.limits.Limits`` (default: ``DEFAULT_LIMITS``).
+    count
+        Solves of that size the whole call makes (a map: its cells); the time estimate is
+        their sum, the memory that of one (they run one after the other in a process).
 
     Returns
     -------
     None (raises ``ResourceLimitError`` beyond the limits).
     """
     memory, seconds = lmi_estimate(n, n_blocks)
-    check(what, memory_bytes=memory, seconds=seconds, limits=limits,
-          hint="lower N (or pass larger drilltutor.limits.Limits)")
+    count = max(int(count), 1)
+    if count > 1:
+        what = f"{what} x {count} solves"
+    check(what, memory_bytes=memory, seconds=seconds * count, limits=limits,
+          hint="lower N" + (" or the grid" if count > 1 else "")
+          + " (or pass larger drilltutor.limits.Limits)")

@@ -219,6 +219,24 @@ def _drop_stale_cache() -> None:
         return
 
 
+def _njit(**options):
+    """``numba.njit(cache=True, **options)``, or without the cache when numba finds no
+    writable cache location (a read-only install with a read-only home and
+    ``NUMBA_CACHE_DIR``: numba's "cannot cache function ... no locator available"); the
+    kernel then compiles in every process instead of failing."""
+    import numba
+
+    def decorate(fn):
+        try:
+            return numba.njit(cache=True, **options)(fn)
+        except RuntimeError as exc:
+            if "cannot cache" not in str(exc):
+                raise
+            return numba.njit(cache=False, **options)(fn)
+
+    return decorate
+
+
 @functools.cache
 def compiled():
     """The compiled kernels ``(serial, parallel)`` (numba imported and the functions
@@ -229,7 +247,7 @@ def compiled():
 
     _drop_stale_cache()
 
-    jit = numba.njit(cache=True)
+    jit = _njit()
     mag = jit(friction.slip_magnitude)
     slope = jit(_rebind(_bit.slip_slope, slip_magnitude=mag))
     herm = jit(_bit._hermite)
@@ -242,7 +260,7 @@ def compiled():
         )
     )
     # the energy sum may be reassociated (vectorised); the step itself is not
-    energy = numba.njit(cache=True, fastmath={"reassoc", "nsz", "contract"})(field_energy)
+    energy = _njit(fastmath={"reassoc", "nsz", "contract"})(field_energy)
     member = jit(
         _rebind(
             _run_member,
@@ -253,7 +271,7 @@ def compiled():
         )
     )
     serial = jit(_rebind(_run_serial, _run_member=member))
-    parallel = numba.njit(cache=True, parallel=True)(
+    parallel = _njit(parallel=True)(
         _rebind(_run_parallel, _run_member=member, prange=numba.prange)
     )
     return serial, parallel

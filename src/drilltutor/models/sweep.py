@@ -166,7 +166,11 @@ def sweep_omega0(
     SweepResult
         Statistics, peaks and troughs per speed.
     """
-    opts = SweepOptions() if options is None else options
+    opts = SweepOptions() if options is None else validate.instance(
+        "options", options, SweepOptions)
+    from ..parallel import check_executor
+
+    check_executor(executor)
     om = validate.real_array("omega0", np.atleast_1d(omega0))
     if om.ndim != 1 or om.size == 0:
         raise ParameterError("omega0 must be a non-empty 1-D array of finite values")

@@ -19,6 +19,7 @@ from collections.abc import Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..errors import ParameterError
 from ..validate import finite_or_nan
 from ._style import legend_outside, new_figure, styled
 
@@ -466,7 +467,7 @@ def bound_vs_attractor_figure(
     b = finite_or_nan(bounds_H).ravel()
     a = finite_or_nan(attractors_H).ravel()
     if not om.size == b.size == a.size:
-        raise ValueError("omega0s, bounds_H and attractors_H must have the same length")
+        raise ParameterError("omega0s, bounds_H and attractors_H must have the same length")
     with np.errstate(divide="ignore", invalid="ignore"):
         ratio = finite_or_nan(b / a)
     fig = new_figure(5.6)

@@ -23,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import ParameterError
 from ..validate import finite_or_nan
 
 __all__ = ["Control", "KernelFreeFigure", "build", "compact"]
@@ -68,11 +69,11 @@ class Control:
 
     def __post_init__(self) -> None:
         if not self.values:
-            raise ValueError(f"control {self.name!r} needs at least one value")
+            raise ParameterError(f"control {self.name!r} needs at least one value")
         if not 0 <= self.default < len(self.values):
-            raise ValueError(f"control {self.name!r}: default index out of range")
+            raise ParameterError(f"control {self.name!r}: default index out of range")
         if self.kind not in ("slider", "select"):
-            raise ValueError(f"control {self.name!r}: kind must be 'slider' or 'select'")
+            raise ParameterError(f"control {self.name!r}: kind must be 'slider' or 'select'")
 
     def shown(self) -> list[str]:
         return [v if isinstance(v, str) else self.fmt.format(v) for v in self.values]
@@ -238,7 +239,7 @@ def build(
     """
     n = int(np.prod([len(c.values) for c in controls]))
     if n > max_frames:
-        raise ValueError(f"the grid has {n} states; at most max_frames = {max_frames}")
+        raise ParameterError(f"the grid has {n} states; at most max_frames = {max_frames}")
     frames: dict[str, dict[str, Any]] = {}
     for idx in itertools.product(*(range(len(c.values)) for c in controls)):
         values = {c.name: c.values[i] for c, i in zip(controls, idx, strict=True)}

@@ -8,6 +8,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.ticker import NullFormatter
 
+from ..errors import ParameterError
 from ..legendre import check_order, shifted_legendre_all
 from ..legendre.verify import (
     bessel_gaps,
@@ -89,7 +90,7 @@ def plot_projection(name: str = "step", N: int = 5, N_max: int = 40) -> Figure:
     N = check_order(N)
     N_max = check_order(N_max, "N_max")
     if N > N_max:
-        raise ValueError(f"N must be <= N_max = {N_max}, got {N}")
+        raise ParameterError(f"N must be <= N_max = {N_max}, got {N}")
     X, norm2 = legendre_coefficients_numeric(f, N)
     xs = np.linspace(0.0, 1.0, 801)
     k = np.arange(N + 1)

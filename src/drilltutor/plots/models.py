@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..errors import ParameterError
 from ..validate import finite_or_nan
 from ._style import DPI, legend_outside, new_figure, styled
 
@@ -328,9 +329,9 @@ def profile_animation_html(
     del dpi
     x, times, pt, px = result.phi_profiles()
     if times.size < 2:
-        raise ValueError("the run saved fewer than 2 profiles; simulate with profile_every")
+        raise ParameterError("the run saved fewer than 2 profiles; simulate with profile_every")
     if not 2 <= int(frames) <= 200:
-        raise ValueError(f"frames must be between 2 and 200, got {frames}")
+        raise ParameterError(f"frames must be between 2 and 200, got {frames}")
     idx = np.unique(np.linspace(0, times.size - 1, min(int(frames), times.size)).astype(int))
     lo, hi = float(np.nanmin(pt[idx])), float(np.nanmax(pt[idx]))
     pad = 0.05 * (hi - lo + 1e-9)

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..errors import ParameterError
 from ..validate import finite_or_nan
 
 __all__ = ["table_figure", "simulation_figure", "comparison_figure"]
@@ -40,7 +41,7 @@ def table_figure(rows: Sequence[Sequence[Any]], *, title: str = "",
         The table.
     """
     if len(rows) < 2:
-        raise ValueError("rows must hold a header and at least one row")
+        raise ParameterError("rows must hold a header and at least one row")
     head, *body = rows
     text = [[_cell(v) for v in r] for r in body]
     width = max(6.0, 1.6 * len(head))
@@ -81,7 +82,7 @@ def simulation_figure(runs: Mapping[str, Any], *, title: str = "") -> Figure:
         The two panels.
     """
     if not runs:
-        raise ValueError("runs must not be empty")
+        raise ParameterError("runs must not be empty")
     fig = Figure(figsize=(7.5, 4.8))
     ax, ax2 = fig.subplots(2, 1, sharex=True, height_ratios=[2, 1])
     for k, (label, r) in enumerate(runs.items()):

@@ -8,6 +8,7 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
+from ..errors import ParameterError
 from ..paper import ref
 from ..validate import finite_or_nan
 from ._style import legend_outside, new_figure, styled
@@ -252,7 +253,7 @@ def energy_figure(
     ax.semilogy(tt, e, color="k", lw=1, label=r"$\|X - X_\infty\|^2_{\mathcal{H}}$")
     ok = np.isfinite(tt) & np.isfinite(e)
     if not ok.any():
-        raise ValueError("energy has no finite value to draw")
+        raise ParameterError("energy has no finite value to draw")
     e0 = float(np.interp(t0, tt[ok], e[ok]))
     for k, (label, mu) in enumerate(envelopes.items()):
         ax.semilogy(tt, e0 * np.exp(-2 * mu * (tt - t0)), "--", color=f"C{k}", label=label)

@@ -170,7 +170,11 @@ class BestBound:
                           for r in self.tried}}
 
 
-def _check(N: int, point: OperatingPoint | None, params) -> tuple[int, OperatingPoint]:
+def _check(N: int, point: OperatingPoint | None, params,
+           executor=None) -> tuple[int, OperatingPoint]:
+    from ..parallel import check_executor
+
+    check_executor(executor)
     N = validate.integer("N", N, lo=0, hi=12)
     point = as_point(point)
     validate.positive("omega0", point.omega0)
@@ -335,7 +339,7 @@ def _friction_of(params):
 
 def _checked_modes(method: str, N, point, params, executor, fractions) -> MethodResult:
     """Validate the shared arguments of the ``tau0``-swept methods, then run ``method``."""
-    N, point = _check(N, point, params)
+    N, point = _check(N, point, params, executor)
     check_friction_shape(method, _friction_of(params))
     return _modes(method, N, point, params, executor, _fractions(fractions))
 
@@ -429,7 +433,8 @@ def bound_nested(N: int = 5, point: OperatingPoint | None = None, *,
     from ..parallel import map_jobs
     from ..parameters import mu_max, normalize
 
-    N, point = _check(N, point, params)
+    N, point = _check(N, point, params, executor)
+    validate.instance("options", options, NestedOptions)
     check_friction_shape("nested", _friction_of(params))
     t = time.perf_counter()
     first = _modes("shifted", N, point, params, executor, _fractions(fractions))
@@ -454,6 +459,16 @@ def bound_nested(N: int = 5, point: OperatingPoint | None = None, *,
 
 
 def _fractions(fractions) -> tuple[float, ...]:
+    if isinstance(fractions, (str, bytes)) or not hasattr(fractions, "__iter__"):
+        from ..errors import ParameterTypeError
+
+        raise ParameterTypeError("fractions must be a sequence of numbers in (0, 1), got "
+                                 f"{type(fractions).__name__}")
+    fractions = list(fractions)
+    if len(fractions) > 64:
+        from ..errors import ParameterError
+
+        raise ParameterError(f"fractions must hold at most 64 values, got {len(fractions)}")
     out = tuple(validate.in_range("fractions", f, 0.0, 1.0, lo_open=True, hi_open=True)
                 for f in fractions)
     if not out:
@@ -486,6 +501,9 @@ def run_method(method: str, N: int = 5, point: OperatingPoint | None = None, *,
     MethodResult
     """
     validate.choice("method", method, METHODS)
+    from ..parallel import check_executor
+
+    check_executor(executor)
     if method in ("stick", "piecewise"):
         return _RUNNERS[method](N, point, params=params)
     return _RUNNERS[method](N, point, params=params, executor=executor, fractions=fractions)
@@ -541,7 +559,7 @@ def best_bound(N: int, point: OperatingPoint | None = None, *,
         friction law outside the assumptions of the mode methods (not decreasing from
         ``mu_sb`` to ``mu_cb``) leaves only ``"stick"`` to try.
     """
-    N, point = _check(N, point, params)
+    N, point = _check(N, point, params, executor)
     t = time.perf_counter()
     # outside the friction-shape assumptions of the mode methods only "stick" applies
     shape_ok = friction_shape_violation(_friction_of(params)) is None

@@ -125,7 +125,12 @@ def compare_methods(N: int, point: OperatingPoint | None = None, *,
     -------
     MethodsTable
     """
-    N, point = _check(N, point, params)
+    N, point = _check(N, point, params, executor)
+    if isinstance(methods, str) or not isinstance(methods, (tuple, list)):
+        from ..errors import ParameterTypeError
+
+        raise ParameterTypeError("methods must be a tuple of names from "
+                                 f"drilltutor.sharp.METHODS, got {type(methods).__name__}")
     for m in methods:
         validate.choice("methods", m, METHODS)
     from ..parameters import normalize

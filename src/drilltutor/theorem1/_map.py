@@ -94,7 +94,7 @@ def stability_map(kps, kis, N: int, *, mu: float | str = 0.0, mu_fraction: float
     progress
         Show a tqdm bar over rows.
     limits
-        Resource limits of one LMI of the map.
+        Resource limits of the whole map (its cells' LMIs summed), checked before any solve.
 
     Returns
     -------
@@ -117,7 +117,9 @@ def stability_map(kps, kis, N: int, *, mu: float | str = 0.0, mu_fraction: float
     else:
         mu_arg = rate("mu", mu)
     N = order(N)
-    check_size(f"Theorem 1 LMI (N = {N})", 2 * (N + 1) + 4, 1, limits)
+    # the whole map at once: one LMI per cell
+    check_size(f"Theorem 1 LMI (N = {N})", 2 * (N + 1) + 4, 1, limits,
+               count=kps.size * kis.size)
     tasks = [(params, float(kp), tuple(kis.tolist()), N, mu_arg, form, DEFAULT_MARGIN_TOL)
              for kp in kps]
     rows = map_jobs(_map_row, tasks, executor=executor, progress=progress, desc="kp rows")

@@ -25,6 +25,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .. import validate
+from ..errors import ParameterTypeError
 from ..legendre import ell_matrix, lemma_matrices
 from ..lmi import DEFAULT_FORM, FORMS, check_form, gains, he, order
 from ..parameters import NormalizedParameters, normalize
@@ -118,7 +119,7 @@ def build_matrices(
     if params is None:
         params = normalize()
     if not isinstance(params, NormalizedParameters):
-        raise TypeError("params must be NormalizedParameters (see drilltutor.normalize)")
+        raise ParameterTypeError("params must be NormalizedParameters (see drilltutor.normalize)")
     N = order(N)
     kp, ki = gains(kp, ki, need_equilibrium=False)
     c, gamma_t = params.c, params.gamma_t
