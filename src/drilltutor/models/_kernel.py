@@ -283,11 +283,21 @@ def njit(fn=None, **options):
     """``numba.njit`` with the options every kernel of this package shares: the one place
     that decides caching (``cache=True``: compiled once per machine, loaded from the cache
     by later processes).  Used bare (``njit(f)``) or with options (``njit(parallel=True)``).
+    Without a writable cache location (a read-only install with a read-only home and
+    ``NUMBA_CACHE_DIR``: numba's "cannot cache function ... no locator available") the
+    kernel compiles in every process instead of failing.
     """
     import numba
 
-    deco = numba.njit(cache=True, **options)
-    return deco if fn is None else deco(fn)
+    def decorate(f):
+        try:
+            return numba.njit(cache=True, **options)(f)
+        except RuntimeError as exc:
+            if "cannot cache" not in str(exc):
+                raise
+            return numba.njit(cache=False, **options)(f)
+
+    return decorate if fn is None else decorate(fn)
 
 
 @functools.cache
