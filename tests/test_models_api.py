@@ -323,3 +323,22 @@ def test_first_order_kernel_agrees_with_numpy_reference():
                 assert np.allclose(a.energy[:m], b.energy[:m], rtol=1e-12, atol=0)
                 if linear or n > 0:
                     assert np.array_equal(a.chi_profiles, b.chi_profiles)
+
+
+@pytest.mark.parametrize("scheme", [NUMPY, NUMBA, "first-order numpy", "first-order numba"])
+def test_save_without_energy(scheme):
+    """SaveAt(energy=False) skips the energy sum: energy is None, every other series is
+    bitwise the same as with it."""
+    from drilltutor.models import FirstOrder
+
+    if isinstance(scheme, str):
+        scheme = FirstOrder(40, backend=scheme.split()[-1])
+    pts = [OperatingPoint(omega0=om) for om in (5.0, 12.0)]
+    a = simulate(pts, scheme=scheme, t_end=10.0, save=SaveAt(every=3))
+    b = simulate(pts, scheme=scheme, t_end=10.0, save=SaveAt(every=3, energy=False))
+    for x, y in zip(a, b, strict=True):
+        assert x.energy is not None and y.energy is None
+        for f in ("t", "z1", "z2", "phi_t0", "friction", "stuck", "chi_profiles"):
+            assert np.array_equal(getattr(x, f), getattr(y, f)), f
+    with pytest.raises(TypeError, match="energy"):
+        SaveAt(energy=1)

@@ -60,13 +60,15 @@ def _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf,
                 c, ints, R, ev_t, ev_k, ev_n):  # fmt: skip
     """Advance member ``i`` from ``kdone[i]`` to step ``ints[0]`` (or until its event buffer
     is nearly full).  ``cst[:, i] = (m_r1 x3, m_r3 x3, kcon x3, Omega0, T0, zinf1, zinf2)``;
-    ``M = (dt, a, kap)``; ``ints = (k1, n_steps, every, nsub, linear)``.  Touches only row
-    ``i`` of the arrays it writes, so members may run on different threads."""
+    ``M = (dt, a, kap)``; ``ints = (k1, n_steps, every, nsub, linear, record energy)``.
+    Touches only row ``i`` of the arrays it writes, so members may run on different
+    threads."""
     n1 = U.shape[2]
     n = n1 - 1
     A1c, a2cb, a2, T_sb, mu_cb, dmu, gb, bound, Kd = c
     dt, a, kap = M[0], M[1], M[2]
     k1, n_steps, every, nsub, linear = ints[0], ints[1], ints[2], ints[3], ints[4]
+    with_energy = ints[5]
     hdt, a2x, hs = 0.5 * dt, 2.0 * a, dt / nsub
     room = ev_t.shape[1] - MAX_EVENTS_PER_STEP - 1
     u = U[i].copy()
@@ -137,12 +139,12 @@ def _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf,
         elif k == n_steps:
             j = n_steps // every + 1
         if j >= 0:
-            e = (z1f - cst[11, i]) ** 2 + (z2f - cst[12, i]) ** 2
-            acc = field_energy(u, Uinf[i], wflat)
             R[i, 0, j] = z1f
             R[i, 1, j] = z2f
             R[i, 2, j] = 0.5 * (u[0, 0] + u[1, 0])
-            R[i, 3, j] = acc + e
+            if with_energy:
+                e = (z1f - cst[11, i]) ** 2 + (z2f - cst[12, i]) ** 2
+                R[i, 3, j] = field_energy(u, Uinf[i], wflat) + e
             R[i, 4, j] = Ff
             R[i, 5, j] = 1.0 if (mf == 0 and not linear) else 0.0
     U[i] = u
@@ -178,12 +180,12 @@ def _run_first_order(U, z1, z2, F, kdone, alive, div_t, mem, c, fo, ints, Uinf, 
     member, one fused pass over the nodes): every live member from ``kdone[i]`` to step
     ``ints[0]``.  ``mem[:, i] = (Omega0, kp Omega0, 1 - c (g + kp), 1 + c (g + kp), ki, T0,
     zinf1, zinf2)``; ``fo = (nu, gamma_t dt / 2, 2 c, dt, kick)``; ``ints = (k1, n_steps,
-    every, linear)``."""
+    every, linear, record energy)``."""
     n1 = U.shape[2]
     n = n1 - 1
     A1c, a2cb, a2, T_sb, mu_cb, dmu, gb = c[0], c[1], c[2], c[3], c[4], c[5], c[6]
     nu, g2, c2x, dt, kick = fo[0], fo[1], fo[2], fo[3], fo[4]
-    k1, n_steps, every, linear = ints[0], ints[1], ints[2], ints[3]
+    k1, n_steps, every, linear, with_energy = ints[0], ints[1], ints[2], ints[3], ints[4]
     for i in range(U.shape[0]):
         if not alive[i]:
             continue
@@ -222,11 +224,12 @@ def _run_first_order(U, z1, z2, F, kdone, alive, div_t, mem, c, fo, ints, Uinf, 
             elif k == n_steps:
                 j = n_steps // every + 1
             if j >= 0:
-                e = (z1f - mem[6, i]) ** 2 + (z2f - mem[7, i]) ** 2
                 R[i, 0, j] = z1f
                 R[i, 1, j] = z2f
                 R[i, 2, j] = 0.5 * (u[0, 0] + u[1, 0])
-                R[i, 3, j] = field_energy(u, Uinf[i], wflat) + e
+                if with_energy:
+                    e = (z1f - mem[6, i]) ** 2 + (z2f - mem[7, i]) ** 2
+                    R[i, 3, j] = field_energy(u, Uinf[i], wflat) + e
                 R[i, 4, j] = Ff
                 R[i, 5, j] = 1.0 if (not linear and abs(z1f) <= kick) else 0.0
         U[i] = u
@@ -423,7 +426,8 @@ class KernelStepper:
     def advance(self, state: State, k1: int, rec: Records) -> None:
         """Steps up to ``k1``; drains the event buffers between kernel calls (bounded)."""
         pb = self.pb
-        ints = np.array([k1, pb.n_steps, rec.every, self.nsub, int(pb.model.linear)])
+        ints = np.array([k1, pb.n_steps, rec.every, self.nsub, int(pb.model.linear),
+                         int(rec.energy)])
         c = pb.bit.as_tuple()
         k0 = int(state.k.max())
         work = (k1 - int(state.k.min())) * pb.B * (pb.cells + 1)
@@ -467,7 +471,7 @@ class FirstOrderKernelStepper:
         that left the bound, as in the Filippov kernel)."""
         pb = self.pb
         k0 = int(state.k.max())
-        ints = np.array([k1, pb.n_steps, rec.every, int(pb.model.linear)])
+        ints = np.array([k1, pb.n_steps, rec.every, int(pb.model.linear), int(rec.energy)])
         self.run(state.U, state.z1, state.z2, state.F, state.k, state.alive,
                  state.diverged_at, self.mem, np.array(pb.bit.as_tuple()), self.fo, ints,
                  pb.Uinf, pb.wflat, rec.R)  # fmt: skip

@@ -87,6 +87,7 @@ class Records:
     Rt: NDArray[np.float64]
     every: int
     n_rec: int = 0
+    energy: bool = True  # whether the energy series is recorded (NaN otherwise)
     _scratch: NDArray[np.float64] | None = None
 
     def scratch(self, B: int, m: int) -> NDArray[np.float64]:
@@ -100,7 +101,7 @@ class Records:
         """Records for a run of ``problem`` saved by ``save``."""
         cap = save.n_records(problem.n_steps)
         R = np.full((problem.B, 6, cap), np.nan)
-        return cls(R=R, Rt=np.full(cap, np.nan), every=save.every)
+        return cls(R=R, Rt=np.full(cap, np.nan), every=save.every, energy=save.energy)
 
     def slot(self, k: int, n_steps: int) -> int:
         """Index of the record of step ``k`` (``-1`` if step ``k`` is not recorded)."""
@@ -220,12 +221,15 @@ def record(
     B = problem.B
     if field is None:
         field = state.U.reshape(B, -1)
-    d = rec.scratch(B, problem.Uinf.size // B)
-    np.subtract(field, problem.Uinf.reshape(B, -1), out=d)
-    np.multiply(d, d, out=d)
-    e = d @ problem.wflat
+    if rec.energy:
+        d = rec.scratch(B, problem.Uinf.size // B)
+        np.subtract(field, problem.Uinf.reshape(B, -1), out=d)
+        np.multiply(d, d, out=d)
+        e = d @ problem.wflat
+        e += (state.z1 - problem.zinf[:, 0]) ** 2 + (state.z2 - problem.zinf[:, 1]) ** 2
+    else:
+        e = np.nan
     phi_t0 = 0.5 * (field[:, 0] + field[:, problem.cells + 1])
-    e += (state.z1 - problem.zinf[:, 0]) ** 2 + (state.z2 - problem.zinf[:, 1]) ** 2
     col = rec.R[:, :, j]
     col[:, 0] = state.z1
     col[:, 1] = state.z2

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from .. import validate
+from ..errors import ParameterTypeError
 
 __all__ = ["SaveAt"]
 
@@ -21,13 +22,19 @@ class SaveAt:
     profiles_every
         Save the Riemann profiles ``chi(x, t)`` every ``profiles_every`` steps (and at the
         last step, with the initial one); ``None``: only the final profile.
+    energy
+        Record the energy ``||X - X_inf||^2`` (a sum over the nodes at every record, the
+        costliest series); ``False``: the result's ``energy`` is ``None``.
     """
 
     every: int = 1
     profiles_every: int | None = None
+    energy: bool = True
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "every", validate.integer("every", self.every, lo=1))
+        if not isinstance(self.energy, bool):
+            raise ParameterTypeError(f"energy must be True or False, got {self.energy!r}")
         if self.profiles_every is not None:
             object.__setattr__(
                 self,

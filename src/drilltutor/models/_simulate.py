@@ -109,7 +109,8 @@ def _results(pb: Problem, scheme, state: State, rec: Records, prof) -> list[Simu
                 z1=rec.R[i, 0, :n_rec].copy(),
                 z2=rec.R[i, 1, :n_rec].copy(),
                 phi_t0=rec.R[i, 2, :n_rec].copy(),
-                energy=rec.R[i, 3, :n_rec].copy() if pb.eqs[i] is not None else None,
+                energy=(rec.R[i, 3, :n_rec].copy() if pb.eqs[i] is not None and rec.energy
+                        else None),
                 friction=rec.R[i, 4, :n_rec].copy(),
                 stuck=rec.R[i, 5, :n_rec] == 1.0,
                 stick_intervals=stick_intervals_from_events(state.events[i], t_end),
