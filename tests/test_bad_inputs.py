@@ -208,6 +208,7 @@ def _rig_rows() -> list[Row]:
         Row(("analyze", "paper", "--workers", "2", "--scheduler", "tcp://x:1"), ERR,
             "scheduler"),
         Row(("analyze", "paper", "--omega0", "5", *quick), OK),
+        Row(("stability-map", "--N", "0", "--grid", "2", "--workers", "0"), ERR, "workers"),
         Row(("rig", "--template"), OK),
         Row(("rig", "deep"), OK),
         Row(("rig",), OK),

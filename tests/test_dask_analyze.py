@@ -56,3 +56,15 @@ def test_cli_scheduler_flag_equals_serial(cluster):
             assert main(argv + extra) == 0
         outs.append([_no_time(a) for a in json.loads(buf.getvalue())["analyses"]])
     assert outs[0] == outs[1]
+
+
+def test_stability_map_scheduler_flag_equals_serial(cluster):
+    c, _ = cluster
+    argv = ["stability-map", "--N", "0", "--grid", "3", "--json"]
+    outs = []
+    for extra in ([], ["--scheduler", c.scheduler_address]):
+        buf = io.StringIO()
+        with contextlib.redirect_stdout(buf):
+            assert main(argv + extra) == 0
+        outs.append(json.loads(buf.getvalue()))
+    assert outs[0] == outs[1]

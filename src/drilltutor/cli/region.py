@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from ._common import add_convention, add_order
+from ._executor import add_executor_args, executor_from
 
 
 def _stability_map(args: argparse.Namespace) -> dict:
@@ -22,8 +23,9 @@ def _stability_map(args: argparse.Namespace) -> dict:
     n_neg = max(1, grid // 4)
     kis = np.concatenate([-np.geomspace(ki_max, 0.1, n_neg),
                           np.geomspace(0.1, ki_max, grid - n_neg)])
-    m = two_sided_map(args.N, kps, kis, form=args.form, mu=args.mu, params=normalize(
-        convention=args.convention), progress=False)
+    with executor_from(args) as executor:
+        m = two_sided_map(args.N, kps, kis, form=args.form, mu=args.mu, params=normalize(
+            convention=args.convention), progress=False, executor=executor)
     out = {k: val for k, val in m.as_dict().items() if k not in ("certified", "exact")}
     out["_table"] = [["quantity", "value"], ["N", m.N], ["form", m.form], ["mu", m.mu],
                      ["cells", m.exact.size], ["exact fraction (stable)", m.exact_fraction],
@@ -50,4 +52,5 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--mu", type=float, default=0.0,
                    help="decay rate (default 0): Corollary 1 vs exact decay rate >= mu")
     add_convention(p)
+    add_executor_args(p)
     p.set_defaults(func=_stability_map)
