@@ -42,6 +42,9 @@ ROOT = Path(__file__).resolve().parents[1]
 HTML = ROOT / "_build" / "html"
 SHOTS = ROOT / "_build" / "screenshots"
 CHROMIUM = shutil.which("chromium") or "/usr/bin/chromium"
+CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync"]
 VIEWPORTS = {"1280": {"width": 1280, "height": 900}, "390": {"width": 390, "height": 844}}
 RAW_LABEL = re.compile(r"\b(?:eq|tab|fig|lem|lemma|theo|cor|sec):[A-Za-z]")
 LATEX_CMD = re.compile(r"\\[A-Za-z]+|\\[{}\[\]()]")
@@ -121,13 +124,7 @@ def browser():
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as pw:
-        b = pw.chromium.launch(
-            executable_path=CHROMIUM,
-            args=[
-                "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                "--disable-background-networking", "--disable-component-update", "--disable-sync",
-            ],
-        )
+        b = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         yield b
         b.close()
 
@@ -231,6 +228,45 @@ AUDIT_JS = r"""
     citations: count("a.reference.internal[href*='references']"),
     kernelFree: count(".dt-kernelfree"),
   };
+}
+"""
+
+# Display equations whose typeset content is wider than their box (issue 17 item 4): the
+# rendered mjx-math against the content width of its mjx-container and of the container's
+# parent, whether or not the box scrolls.  Label: the div.math id (Sphinx's equation-<label>),
+# the equation number, and the first characters of the TeX source (MathJax's own list).
+EQ_OVERFLOW_JS = r"""
+() => {
+  const col = document.querySelector("article.bd-article") || document.body;
+  const tex = new Map();
+  if (window.MathJax && MathJax.startup && MathJax.startup.document) {
+    for (const item of MathJax.startup.document.math) {
+      if (item.typesetRoot) tex.set(item.typesetRoot, String(item.math));
+    }
+  }
+  const content = el => {
+    const cs = getComputedStyle(el);
+    return el.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight);
+  };
+  const out = [];
+  col.querySelectorAll('mjx-container[display="true"]').forEach(c => {
+    const math = c.querySelector("mjx-math");
+    if (!math) return;
+    const w = math.getBoundingClientRect().width;
+    if (w === 0) return;  // folded away (a closed solution)
+    const box = Math.min(content(c), c.parentElement ? content(c.parentElement) : Infinity);
+    if (w > box + 1) {
+      const div = c.closest("div.math");
+      const eqno = div && div.querySelector(".eqno");
+      out.push({
+        label: div && div.id ? div.id.replace(/^equation-/, "") : "(unlabelled)",
+        number: eqno ? eqno.textContent.replace("#", "").trim() : "",
+        width: Math.round(w), box: Math.round(box),
+        tex: (tex.get(c) || c.textContent || "").replace(/\s+/g, " ").trim().slice(0, 70),
+      });
+    }
+  });
+  return out;
 }
 """
 
@@ -383,6 +419,11 @@ def test_page_reads_well(site, browser, doc, size):
         problems.append(f"wider than the column: {audit['wide'][:4]}")
     if audit["pageWide"]:
         problems.append("the page scrolls sideways")
+    for eq in page.evaluate(EQ_OVERFLOW_JS):
+        line = (f"display equation wider than its box ({eq['width']} px in {eq['box']} px): "
+                f"{eq['label']} {eq['number']} {eq['tex']!r}")
+        print(f"  {doc} @{size}: {line}")
+        problems.append(line)
     for img in audit["images"]:
         if not img["ok"] and img["shown"]:
             problems.append(f"image not loaded: {img['src']}")
