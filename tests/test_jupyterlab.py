@@ -192,6 +192,7 @@ def offline_context(browser, url: str):
             r.abort()
 
     ctx.route("**/*", route)
+    ctx.set_default_timeout(120000)  # JupyterLab on a loaded 2-core CI machine is slow to react
     return ctx, blocked
 
 
@@ -244,7 +245,8 @@ def _menu(page, menu: str, item: str) -> None:
 def open_notebook(page, url: str, token: str, rel: str, workspace: str) -> float:
     """Open ``rel`` in a fresh workspace; wait for its kernel to be idle; return seconds."""
     t0 = time.perf_counter()
-    page.goto(f"{url}/lab/workspaces/{workspace}/tree/{rel}?reset&token={token}")
+    page.goto(f"{url}/lab/workspaces/{workspace}/tree/{rel}?reset&token={token}",
+              wait_until="domcontentloaded", timeout=180000)
     page.wait_for_selector(".jp-NotebookPanel .jp-Notebook .jp-Cell", timeout=120000)
     deadline = time.monotonic() + 120
     while True:

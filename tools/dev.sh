@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The two set-up commands of the README:
 #   bash tools/dev.sh book   -> environment + install + build the rendered book into _build/html
-#   bash tools/dev.sh test   -> environment + install + every test (ruff, unit, nbval, browser)
+#   bash tools/dev.sh test   -> environment + install + every test (ruff, unit, nbval, browser:
+#                               the built book in Chromium, the chapters run in JupyterLab)
 # Both work on a fresh machine with Python >= 3.11 and the package registries.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -44,11 +45,14 @@ case "${1:-}" in
     "$VENV/bin/ruff" check src tests benchmarks book
     # one BLAS thread per worker: the tests run on two processes of a 2-core machine
     export OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
-    # unit tests, then every chapter notebook re-executed (nbval), then the built book in Chromium
+    # unit tests, then every chapter notebook re-executed (nbval), then the browser step: the
+    # built book in Chromium, and every chapter run in JupyterLab (tests/test_jupyterlab.py, two
+    # notebooks at once, each worker with its own JupyterLab server)
     "$VENV/bin/pytest" -q -n 2 tests -m "not browser"
     "$VENV/bin/pytest" -q -n 2 --dist loadfile --nbval-lax \
       --nbval-sanitize-with tests/nbval_sanitize.cfg book
-    "$VENV/bin/pytest" -q tests -m browser
+    "$VENV/bin/pytest" -q tests -m browser --ignore=tests/test_jupyterlab.py
+    "$VENV/bin/pytest" -q -n 2 tests/test_jupyterlab.py -m browser
     ;;
   *)
     echo "usage: bash tools/dev.sh book|test" >&2
