@@ -17,7 +17,11 @@ normalisation (``u_scale = 1 / (G J)``) the default ``kp = 1e-3``, ``ki = 10`` b
 Friction (the paper's Eq. (2)) acts on the bit with a true stick phase: while
 ``omega_b = 0`` the rock supplies ``D = lambda_b omega_r + k theta`` as long as
 ``|D| <= T_sb mu_sb`` (:meth:`drilltutor.friction.FrictionLaw.stick_torque`); stick and
-break-away instants are located by the event finder of :func:`scipy.integrate.solve_ivp`.
+break-away instants are located by the event finder of :func:`scipy.integrate.solve_ivp`
+(:func:`simulate_lumped`, the reference), or inside the steps of a fixed-step
+fourth-order Runge-Kutta scheme compiled by numba (:func:`simulate_lumped_fixed`: the same
+set-valued law, each switching instant found by bisection on the step length; milliseconds
+per minute of simulated time, for the live explorer).
 """
 
 from __future__ import annotations
@@ -31,7 +35,11 @@ from . import validate
 from .errors import ParameterError
 from .friction import FrictionLaw
 from .limits import check as check_limits
-from .models._result import LimitCycleStats, limit_cycle_stats, stick_intervals_from_events
+from .models._result import (
+    LimitCycleStats,
+    limit_cycle_stats,
+    stick_intervals_from_events,
+)
 from .operating import OperatingPoint, as_point
 from .parameters import (
     FrictionParameters,
@@ -54,6 +62,7 @@ __all__ = [
     "stability_margin",
     "LumpedResult",
     "simulate_lumped",
+    "simulate_lumped_fixed",
 ]
 
 
@@ -323,6 +332,9 @@ class LumpedResult:
         Whether the linearised torque was used.
     energy : None
         Always ``None`` (no energy functional for the lumped model).
+    diverged : bool
+        Whether a speed left :data:`drilltutor.models.DIVERGENCE_BOUND`
+        (:func:`simulate_lumped_fixed` only; the records after it are NaN).
     """
 
     t: NDArray[np.float64]
@@ -338,6 +350,7 @@ class LumpedResult:
     Ki: float
     linear: bool
     energy: None = field(default=None, repr=False)
+    diverged: bool = False
 
     def limit_cycle_stats(self, window: float = 1.0 / 3.0) -> LimitCycleStats:
         """Same statistics as :func:`drilltutor.models.limit_cycle_stats` (no energy).
@@ -456,6 +469,64 @@ def _integrate(loop: _Loop, y, t_end: float, n_out: int, rtol: float):
     return np.concatenate(ts), np.concatenate(ys, axis=1), np.concatenate(modes), events
 
 
+def _fixed_constants(loop: _Loop) -> NDArray[np.float64]:
+    """The constants of the fixed-step scheme's right-hand side, in its order."""
+    p, fp = loop.p, loop.law.params
+    return np.array([
+        p.I_r, p.I_b, p.k, p.lambda_r, p.lambda_b, p.d_r, p.d_b, fp.c_b,
+        fp.T_sb, fp.mu_cb, loop.law.dmu, fp.gamma_b,
+        loop.omega0, loop.Kp, loop.Ki, loop.law.T0(loop.omega0), 1.0 if loop.linear else 0.0,
+        loop.law.static_bound,
+    ], dtype=float)
+
+
+def _setup(point, gains, t_end, x0, linear, lp, friction, params, n_out, name):
+    """Validated inputs of a run: ``(point, loop, x0, t_end, n_out)``."""
+    pt = as_point(point)
+    t_end = validate.positive("t_end", t_end)
+    Kp, Ki = physical_gains(pt.kp, pt.ki, params) if gains is None else gains
+    Kp, Ki = validate.finite("Kp", Kp), validate.finite("Ki", Ki)
+    if Kp < 0:
+        raise ParameterError(f"Kp must be >= 0, got {Kp}")
+    y = np.zeros(4) if x0 is None else validate.real_array("x0", x0, allow_nonfinite=True).copy()
+    if y.shape != (4,) or not np.all(np.isfinite(y)):
+        raise ParameterError("x0 must be 4 finite values (theta, omega_r, omega_b, z2)")
+    n_out = validate.integer("n_out", n_out, lo=3)
+    check_limits(
+        f"{name} (n_out={n_out})",
+        memory_bytes=8.0 * 12 * n_out,
+        hint="lower n_out",
+    )
+    fp = FrictionParameters() if friction is None else friction
+    loop = _Loop(_lp(lp), FrictionLaw(fp), pt.omega0, Kp, Ki, bool(linear))
+    return pt, loop, y, t_end, n_out
+
+
+def _result(pt, loop: _Loop, tt, Y, M, events, diverged: bool) -> LumpedResult:
+    stuck = M == 0
+    Y[2, stuck] = 0.0
+    slipF = np.array([loop.torque(w, m) if m else 0.0 for w, m in zip(Y[2], M, strict=True)])
+    return LumpedResult(
+        t=tt,
+        theta=Y[0],
+        omega_r=Y[1],
+        z1=Y[2],
+        z2=Y[3],
+        friction=np.where(stuck, loop.drive(Y), slipF),
+        stuck=stuck,
+        stick_intervals=stick_intervals_from_events(events, float(tt[-1])),
+        omega0=pt.omega0,
+        Kp=loop.Kp,
+        Ki=loop.Ki,
+        linear=loop.linear,
+        diverged=diverged,
+    )
+
+
+def _first_mode(loop: _Loop, y) -> int:
+    return 1 if loop.linear else (int(np.sign(y[2])) if y[2] != 0 else loop.mode_at_rest(y))
+
+
 def simulate_lumped(
     point: OperatingPoint | None = None,
     *,
@@ -470,6 +541,10 @@ def simulate_lumped(
     rtol: float = 1e-9,
 ) -> LumpedResult:
     """Simulate the lumped closed loop of the paper's Table I (true stick phase unless linear).
+
+    Adaptive Runge-Kutta (:func:`scipy.integrate.solve_ivp`) phase by phase, each stick and
+    break-away instant located by its event finder: the reference.
+    :func:`simulate_lumped_fixed` is the fast fixed-step twin.
 
     Parameters
     ----------
@@ -496,38 +571,60 @@ def simulate_lumped(
     LumpedResult
         The run (``z1`` is the bit speed).
     """
-    pt = as_point(point)
-    t_end = validate.positive("t_end", t_end)
-    Kp, Ki = physical_gains(pt.kp, pt.ki, params) if gains is None else gains
-    Kp, Ki = validate.finite("Kp", Kp), validate.finite("Ki", Ki)
-    if Kp < 0:
-        raise ParameterError(f"Kp must be >= 0, got {Kp}")
-    y = np.zeros(4) if x0 is None else validate.real_array("x0", x0, allow_nonfinite=True).copy()
-    if y.shape != (4,) or not np.all(np.isfinite(y)):
-        raise ParameterError("x0 must be 4 finite values (theta, omega_r, omega_b, z2)")
-    n_out = validate.integer("n_out", n_out, lo=3)
-    check_limits(
-        f"simulate_lumped (n_out={n_out})",
-        memory_bytes=8.0 * 12 * n_out,
-        hint="lower n_out",
-    )
-    fp = FrictionParameters() if friction is None else friction
-    loop = _Loop(_lp(lp), FrictionLaw(fp), pt.omega0, Kp, Ki, bool(linear))
+    pt, loop, y, t_end, n_out = _setup(point, gains, t_end, x0, linear, lp, friction, params,
+                                       n_out, "simulate_lumped")
     tt, Y, M, events = _integrate(loop, y, t_end, n_out, validate.positive("rtol", rtol))
-    stuck = M == 0
-    Y[2, stuck] = 0.0
-    slipF = np.array([loop.torque(w, m) if m else 0.0 for w, m in zip(Y[2], M, strict=True)])
-    return LumpedResult(
-        t=tt,
-        theta=Y[0],
-        omega_r=Y[1],
-        z1=Y[2],
-        z2=Y[3],
-        friction=np.where(stuck, loop.drive(Y), slipF),
-        stuck=stuck,
-        stick_intervals=stick_intervals_from_events(events, float(tt[-1])),
-        omega0=pt.omega0,
-        Kp=Kp,
-        Ki=Ki,
-        linear=bool(linear),
-    )
+    return _result(pt, loop, tt, Y, M, events, False)
+
+
+def simulate_lumped_fixed(
+    point: OperatingPoint | None = None,
+    *,
+    gains: tuple[float, float] | None = None,
+    t_end: float = 100.0,
+    x0: ArrayLike | None = None,
+    linear: bool = False,
+    lp: LumpedParameters | None = None,
+    friction: FrictionParameters | None = None,
+    params: NormalizedParameters | None = None,
+    n_out: int = 4001,
+    dt: float = 1e-3,
+) -> LumpedResult:
+    """:func:`simulate_lumped` with fixed steps, compiled: milliseconds per simulated minute.
+
+    Classical fourth-order Runge-Kutta steps of at most ``dt``, compiled by numba, with the
+    same set-valued friction law: a switch inside a step (a slipping bit's speed changing
+    sign, the drive on a stuck bit exceeding ``T_sb mu_sb``) is located by bisection on the
+    step length and the step is finished on the new branch.  ``tests/test_lumped_fixed.py``
+    holds it to :func:`simulate_lumped`'s stick-slip frequency (0.1 %), stuck fraction
+    (0.005), bit-speed range (0.1 % of ``Omega0``) and switching instants (0.1 ms).
+
+    Parameters
+    ----------
+    point, gains, t_end, x0, linear, lp, friction, params
+        As for :func:`simulate_lumped`.
+    n_out
+        Output samples (``>= 3``), evenly spaced over ``[0, t_end]``.
+    dt
+        Largest step [s], in ``(0, 0.1]`` (the output interval is divided evenly).
+
+    Returns
+    -------
+    LumpedResult
+        The run; ``diverged`` marks a run whose speed left
+        :data:`drilltutor.models.DIVERGENCE_BOUND` (its later records are NaN).
+    """
+    from . import _lumped_scheme
+
+    pt, loop, y, t_end, n_out = _setup(point, gains, t_end, x0, linear, lp, friction, params,
+                                       n_out, "simulate_lumped_fixed")
+    dt = validate.in_range("dt", dt, 0.0, 0.1, lo_open=True)
+    mode = _first_mode(loop, y)
+    tt, Y, M, events, status = _lumped_scheme.run(_fixed_constants(loop), y, mode, t_end,
+                                                  n_out, dt)
+    if status >= 2:
+        raise ParameterError("simulate_lumped_fixed: the switching events exceed the fixed "
+                             "scheme's budget (100000 in all, 16 in one step); use "
+                             "simulate_lumped")
+    events = ([(0.0, "stick")] if mode == 0 else []) + events
+    return _result(pt, loop, tt, Y, M, events, status == 1)

@@ -5,10 +5,26 @@ from __future__ import annotations
 import numpy as np
 
 from ..explorer import Explorer, Slider, plot_layout
-from ..lumped import simulate_lumped
+from ..lumped import physical_gains, simulate_lumped_fixed, stability_margin
 from ..operating import OperatingPoint
 
 __all__ = ["lumped_explorer"]
+
+
+def _summary(r, margin: float) -> str:
+    """One line: the linearisation's verdict, then what the run from rest does."""
+    lin = ("the equilibrium is linearly stable" if margin < 0
+           else "the equilibrium is linearly unstable")
+    if r.diverged:
+        return f"{lin}; the run from rest diverges"
+    s = r.limit_cycle_stats()
+    speeds = f"bit speed {s.z1_min:.2f} to {s.z1_max:.2f} rad/s"
+    if s.stuck_fraction > 0:
+        cycle = (f", one cycle every {s.period:.2f} s ({s.frequency:.3f} Hz)"
+                 if s.period is not None else "")
+        return (f"{lin}; from rest: <b>stick-slip</b>, the bit stuck "
+                f"{100 * s.stuck_fraction:.0f} % of the last third{cycle}; {speeds}")
+    return f"{lin}; from rest: <b>no stick phase</b> in the last third; {speeds}"
 
 
 def lumped_explorer(
@@ -17,8 +33,14 @@ def lumped_explorer(
     kp: tuple[float, ...] = (5e-4, 1e-3, 3e-3),
     ki: tuple[float, ...] = (5.0, 10.0, 20.0),
     t_end: float = 60.0,
+    dt: float = 1e-3,
 ) -> Explorer:
     """Bit and table speeds of the lumped model (the paper's Eq. (1)) from rest.
+
+    Each state is one run of :func:`drilltutor.lumped.simulate_lumped` with its fixed-step
+    scheme (````, held to the event finder's stick-slip period, stuck fraction
+    and speed range by ``tests/test_lumped_fixed.py``), and the linearisation's verdict from
+    :func:`drilltutor.lumped.stability_margin`.
 
     Parameters
     ----------
@@ -27,6 +49,8 @@ def lumped_explorer(
         sliders cover 0.5-25 rad/s, 1e-4-1e-2 and 0.5-50.
     t_end : float
         Simulated time [s].
+    dt : float
+        Largest step of the fixed-step scheme [s].
 
     Returns
     -------
@@ -35,19 +59,16 @@ def lumped_explorer(
     """
 
     def compute(omega0: float, kp: float, ki: float) -> dict:
-        r = simulate_lumped(OperatingPoint(omega0, kp, ki), t_end=t_end, n_out=601, rtol=1e-6)
-        s = r.limit_cycle_stats()
-        stuck = r.z1 == 0.0
-        summary = (f"{r.stick_intervals.shape[0]} stick phases; "
-                   f"stuck {100 * s.stuck_fraction:.0f} % of the last third"
-                   + (f"; cycle at {s.frequency:.3f} Hz" if np.isfinite(s.frequency)
-                      and r.stick_intervals.shape[0] else ""))
+        point = OperatingPoint(omega0, kp, ki)
+        r = simulate_lumped_fixed(point, t_end=t_end, n_out=601, dt=dt)
+        margin = stability_margin(*physical_gains(kp, ki), omega0)
+        stuck = r.stuck & np.isfinite(r.z1)
         return {"data": [{"x": r.t, "y": r.z1}, {"x": r.t, "y": r.omega_r},
                          {"x": [0.0, t_end], "y": [omega0, omega0]},
                          {"x": r.t, "y": np.where(stuck, 0.0, np.nan)}],
                 "title": f"Ω<sub>0</sub> = {omega0:.3g} rad/s, k<sub>p</sub> = {kp:.2g}, "
                          f"k<sub>i</sub> = {ki:.3g}",
-                "summary": summary}
+                "summary": _summary(r, margin)}
 
     traces = (
         {"type": "scatter", "mode": "lines", "name": "bit speed",
