@@ -29,7 +29,7 @@ def _summary(r, margin: float) -> str:
 
 def lumped_explorer(
     *,
-    omega0: tuple[float, ...] = (2.0, 5.0, 10.0, 20.0),
+    omega0: tuple[float, ...] = (2.0, 5.0, 10.0, 15.0, 20.0),
     kp: tuple[float, ...] = (5e-4, 1e-3, 3e-3),
     ki: tuple[float, ...] = (5.0, 10.0, 20.0),
     t_end: float = 60.0,
