@@ -39,6 +39,13 @@ _CATEGORIES = (
     ("certified and exactly stable", "#2a7f9e"),
     ("certified but exactly unstable", "#d62728"),  # warning colour
 )
+#: the same four categories when a decay rate mu > 0 is asked for
+_RATE_LABELS = (
+    r"decays slower than $\mu$ (exact)",
+    r"decays at $\mu$ (exact), not certified",
+    r"certified, decays at $\mu$ (exact)",
+    r"certified, slower than $\mu$ (exact)",
+)
 _KP_LABEL = "proportional gain $k_p$ (normalised)"
 _KI_LABEL = "integral gain $k_i$ (normalised)"
 _OMEGA_LABEL = r"reference speed $\Omega_0$ [rad/s]"
@@ -138,11 +145,14 @@ def two_sided_map_figure(result) -> Figure:
     rate = "" if result.mu == 0 else f", decay rate {result.mu:g} 1/s"
     bad = result.certified_but_unstable
     warn = f"; {bad} certified cell{'s' if bad > 1 else ''} unstable" if bad else ""
+    region = "exactly stable cells" if result.mu == 0 else "cells that decay at that rate"
     ax.set_title(f"Theorem 1 at N = {result.N} ({result.form} form{rate})\n"
-                 f"certifies {frac_txt} of the exactly stable cells{warn}")
+                 f"certifies {frac_txt} of the {region}{warn}")
     present = set(np.unique(codes).tolist())
-    handles = [Patch(color=colour, label=label)
-               for k, (label, colour) in enumerate(_CATEGORIES) if k < 3 or k in present]
+    # with a decay rate asked for, "exact" means "decays at least that fast", not "stable"
+    labels = [lb for lb, _ in _CATEGORIES] if result.mu == 0 else list(_RATE_LABELS)
+    handles = [Patch(color=colour, label=labels[k])
+               for k, (_, colour) in enumerate(_CATEGORIES) if k < 3 or k in present]
     if inconclusive.any():
         handles.append(Line2D([], [], marker="x", color="k", ls="none",
                               label="LMI inconclusive"))
