@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 
@@ -78,7 +78,7 @@ def legendre_explorer(
     xs = np.linspace(0.0, 1.0, int(points))
     orders = np.arange(N_LIVE_MAX + 1)
 
-    @lru_cache(maxsize=None)
+    @cache
     def series(name: str) -> tuple[np.ndarray, float, np.ndarray]:
         # the coefficients up to the last order once per function (the quadrature's cost)
         f = TEST_FUNCTIONS[name]
