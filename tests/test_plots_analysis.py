@@ -192,6 +192,14 @@ def test_basin_figure_from_short_runs():
     assert runs == 4
 
 
+def test_basin_figure_bound_only_where_computed():
+    b = hopf.basin(1e-3, 10.0, [4.0, 6.0, 12.0], [0.1], t_end=10.0, cells=16)
+    fig = pa.basin_figure(b, bound_H={6.0: 170.0, 12.0: 150.0, 4.0: math.inf})
+    ln = [ln for ln in fig.axes[0].get_lines() if "certified bound" in ln.get_label()]
+    assert len(ln) == 1  # one curve through the computed set points, no line across
+    assert list(ln[0].get_xdata()) == [6.0, 12.0] and list(ln[0].get_ydata()) == [170.0, 150.0]
+
+
 def test_basin_figure_non_finite_values_are_gaps():
     om, amp = np.array([4.0, 8.0, 16.0]), np.array([0.1, 1.0])
     conv = np.array([[False, False], [True, False], [True, True]])

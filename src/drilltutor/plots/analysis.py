@@ -14,7 +14,7 @@ the crossing, not the curve).  Non-finite values become gaps
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -364,7 +364,7 @@ def _basin_boundary(basin) -> np.ndarray:
 def basin_figure(
     basin,
     *,
-    bound_H: float | None = None,
+    bound_H: float | Mapping[float, float] | None = None,
     attractor_H: float | None = None,
 ) -> Figure:
     """Basin of the equilibrium in ``(Omega0, ||X~(0)||_H)`` by batched simulation, with the
@@ -377,7 +377,9 @@ def basin_figure(
         drawn at the run's initial distance ``||X(0) - X_inf||_H`` to the equilibrium.
     bound_H
         A certified bound on ``||X~||_H`` (Theorem 2 or a sharper method): every trajectory
-        ends inside this ball.  ``None``: not drawn.
+        ends inside this ball.  A number is drawn across every set point (it must hold at
+        each of them); a mapping ``{Omega0: bound}`` only at the set points where it was
+        computed.  ``None``: not drawn.
     attractor_H
         The simulated maximum of ``||X~||_H`` over the stick-slip attractor, or ``None``.
 
@@ -418,7 +420,12 @@ def basin_figure(
     if math.isfinite(crit):
         ax.axvline(crit, color="C3", ls="--", lw=1.2,
                    label=rf"$\Omega_0^*$ = {crit:.3g} rad/s (linear stability)")
-    if bound_H is not None and math.isfinite(bound_H):
+    if isinstance(bound_H, Mapping):
+        at = sorted((float(w), float(b)) for w, b in bound_H.items() if math.isfinite(b))
+        if at:
+            ax.plot([w for w, _ in at], [b for _, b in at], "s-", color="C0", lw=1.5, ms=7,
+                    label=f"certified bound on {_NORM} (at the marked set points)")
+    elif bound_H is not None and math.isfinite(bound_H):
         ax.axhline(bound_H, color="C0", ls="-", lw=2, label=f"certified bound on {_NORM}")
     if attractor_H is not None and math.isfinite(attractor_H):
         ax.axhline(attractor_H, color="0.3", ls=":", lw=2,
@@ -427,7 +434,7 @@ def basin_figure(
         ax.set_yscale("log")
     ax.set_xlabel(_OMEGA_LABEL)
     ax.set_ylabel(r"initial $\|X(0) - X_\infty\|_{\mathcal{H}}$ (normalised)")
-    ax.set_title(f"Basin of the equilibrium, kp = {basin.kp:g}, ki = {basin.ki:g} "
+    ax.set_title(f"Basin of the equilibrium, $k_p$ = {basin.kp:g}, $k_i$ = {basin.ki:g} "
                  f"(runs of {basin.t_end:g} s)")
     legend_outside(fig, ncols=2)
     return fig
