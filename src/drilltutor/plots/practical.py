@@ -33,12 +33,14 @@ def _finite(x: Sequence[float], y: Sequence[float]) -> tuple[np.ndarray, np.ndar
     return finite_or_nan(x), finite_or_nan(y)
 
 
-def _mark_infeasible(ax, curve: BoundCurve, color) -> None:
+def _mark_infeasible(ax, curve: BoundCurve, color, row: int = 0) -> bool:
+    """Crosses inside the top of the axes (one row per curve, clear of the title)."""
     bad = [v for v, b in zip(curve.values, curve.bounds, strict=True)
            if not math.isfinite(b.X_bound)]
     if bad:
-        ax.plot(bad, np.full(len(bad), 1.0), "x", color=color, transform=ax.get_xaxis_transform(),
-                clip_on=False, label="not certified")
+        ax.plot(bad, np.full(len(bad), 0.95 - 0.06 * row), "x", color=color, ms=7,
+                transform=ax.get_xaxis_transform(), label="not certified")
+    return bool(bad)
 
 
 @styled
@@ -73,16 +75,20 @@ def plot_bound_curve(
     fig = new_figure(4.4)
     ax = fig.add_subplot()
     parameter = None
+    marked = 0
     for k, (label, c) in enumerate(curves.items()):
         parameter = c.parameter
         x, y = _finite(c.values, c.x_bound)
         line = ax.plot(x, y, "o-", ms=4, label=label, color=f"C{k}")[0]
-        _mark_infeasible(ax, c, line.get_color())
+        marked += _mark_infeasible(ax, c, line.get_color(), row=marked)
     if paper:
         px, py = _finite(paper["x"], paper["y"])
         ax.plot(px, py, "s--", color="0.4", ms=4, label=paper.get("label", "paper says"))
     if logy:
         ax.set_yscale("log")
+    if marked:  # headroom for the rows of crosses above the data
+        lo, hi = ax.get_ylim()
+        ax.set_ylim(lo, hi * (hi / lo) ** (0.1 * marked) if logy else hi + 0.1 * marked * (hi - lo))
     ax.set_xlabel(_LABELS.get(parameter, str(parameter)))
     ax.set_ylabel(_XBOUND)
     ax.grid(True, which="both", alpha=0.3)

@@ -4,8 +4,9 @@
 the library can certify (re-verified with numpy eigenvalues); :func:`compare_methods` runs
 every method of :data:`METHODS` and compares it with the simulated attractor.  The new LMI
 and its derivation are in :mod:`drilltutor.sharp._modes`; the slope-restricted (Zames-Falb
-filter) extension is in :mod:`drilltutor.sharp._slope`; :func:`necessary_radius` bounds from
-below what any certificate of these families can reach (:mod:`drilltutor.sharp._necessary`).
+filter) extension is in :mod:`drilltutor.sharp._slope`; :func:`necessary_radius` estimates,
+from simulated trajectories, how low any certificate of these families can get
+(:mod:`drilltutor.sharp._necessary`; an estimate, not a proof).
 """
 
 from ._methods import BEST_METHODS as BEST_METHODS

@@ -72,20 +72,28 @@ Evaluated on the simulator's states, the certified ``V`` stays below ``0.02-0.03
 the cycle: the ellipsoid's shape is not the loss (``sqrt(max_cycle V / eps)`` is about 26,
 close to the cycle's 19.1); the level ``V_max`` is.  For a quadratic-in-``xi_bar`` bound
 the S-procedure with the single constraint ``V >= V_max`` is lossless, so the multiplier
-``tau0`` is what any such certificate can use; far from the equilibrium it must not exceed
-the decay rate of the linear loop (``tau0 < 2 mu_max = 0.0155``, the top-boundary
-reflection limit of the paper's Eq. (23)), so inside the level set ``V`` may only grow at
+``tau0`` is what any such certificate can use.  Restricted to the linear part of the state
+(no torque deviation, no constant) the certificate is the rigorous Corollary 1 with
+``mu = tau0 / 2``, so ``tau0 <= 2 mu_N``, twice the decay rate that functional certifies at
+order ``N``, which stays below ``2 mu_max = 0.0155`` (the paper's Eq. (23)) at every order
+computed.  That cap belongs to the functional family, not to the dynamics: the loop's true
+decay rate is 0.0657, 8.5 ``mu_max`` (:func:`drilltutor.spectrum.true_decay_rate`; the
+book's erratum E10), whereas the functional's transport part certifies no more than the
+undamped waves' ``mu_max``.  So inside the level set ``V`` may only grow at
 ``tau0 (V_max - V)``.  On the simulated cycle itself the shifted certificate has
 ``max dV/dt = 0.97 tau0 V_max`` and ``dV/dt + tau0 (V - V_max) <= -0.02 tau0 V_max``: the
 certificate is nearly tight *on the true trajectory*, and ``V_max`` is pinned by
 ``max_cycle V' / tau0``.  The level set is longest (semi-axis ~156) along ``z1~`` and the
-mean string speed ``X_0`` together: the slowest, weakly damped mode of the linear loop.
+mean string speed ``X_0`` together: the direction in which the functional's certified decay
+is slowest (not a slow mode of the loop, which decays at 8.5 ``mu_max``).
 
-:func:`drilltutor.sharp.necessary_radius` makes this quantitative: requiring only the
-integrated dissipation inequality on the simulated states (from rest, perturbed and from
-three times the paper's large energy) and the ball condition, *no* functional of this
-family reaches below ``rho = 116`` at ``N = 5`` (6.1 times the cycle), whatever friction
-facts or multipliers are used to prove it; the certified 152 is 1.31 times that.
+:func:`drilltutor.sharp.necessary_radius` estimates how far the family can get: requiring
+only the integrated dissipation inequality on the simulated states (from rest, perturbed
+and from three times the paper's large energy) and the ball condition, it finds no
+functional of this family below ``rho ~ 116`` at ``N = 5`` (6.1 times the cycle), whatever
+friction facts or multipliers would be used to prove it; the certified 152 is 1.31 times
+that.  This is an estimate, not a theorem: finitely many trajectories over finite times,
+sampled states of a discretised model, and a solve that often ends ``optimal_inaccurate``.
 Splitting the friction law over speed intervals (``"piecewise"``), separate ``tau0`` per
 mode, larger ``N``, the sign and tangent facts, the Lur'e potential (whose derivative
 vanishes while stuck) and the slope restriction through Zames-Falb filters

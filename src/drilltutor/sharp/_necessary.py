@@ -1,4 +1,4 @@
-"""How far can the certificates get?  A lower bound from simulated trajectories.
+"""How far can the certificates get?  An estimate from simulated trajectories.
 
 Every certificate of :mod:`drilltutor.sharp._modes` (methods ``"modes"``, ``"shifted"``) and
 :mod:`drilltutor.sharp._slope` (method ``"slope"``) proves, for its functional ``V`` and
@@ -11,8 +11,11 @@ together with the ball condition ``V - V_max >= eps (||X~||_H^2 - rho^2)``.  On 
 states of a simulation both are *linear* in the unknowns of ``V`` (``Pa, pa, S, R``, the
 filter weights ``kappa``) and in ``V_max``, ``rho^2`` (``eps = 1`` by homogeneity), so the
 smallest ``rho`` compatible with them is a small SDP (:func:`necessary_radius`).  Its value
-is a lower bound (up to the simulator's discretisation and the solver's accuracy) on what
-*any* certificate of that family can reach at that ``tau0``, whatever friction facts,
+estimates from below what *any* certificate of that family can reach at that ``tau0``
+(an estimate, not a proof: the inequalities are imposed on finitely many saved states of
+finitely many simulated trajectories of a discretised model, and the solve often ends
+``optimal_inaccurate``; more trajectories can only raise it, the discretisation and the
+solver's accuracy can move it either way), whatever friction facts,
 multipliers or S-procedure are used to prove the inequality: when it is far above the
 simulated attractor, the loss is in the family of ``V`` and in ``tau0``, not in the
 description of the friction.
@@ -94,7 +97,7 @@ def necessary_radius(N: int = 5, point: OperatingPoint | None = None, *,
                      ics: tuple[str, ...] = ("rest", "perturbed", "large"),
                      t_end: float = 300.0, settle: float = 150.0, every: int = 2,
                      params=None) -> NecessaryBound:
-    """Smallest radius any certificate of the mode/slope family can reach (module docstring).
+    """Estimated smallest radius a certificate of the mode/slope family reaches (module docstring).
 
     Parameters
     ----------

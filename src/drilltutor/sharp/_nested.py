@@ -1,11 +1,14 @@
 """A nested certificate: a faster decay inside a first certified level set (method ``"nested"``).
 
 Why.  Every certificate of :mod:`drilltutor.sharp._modes` proves
-``V' <= -tau0 (V - V_max)`` on the *whole* state space, so ``tau0`` cannot exceed the decay
-rate of the linear loop far from the equilibrium (``tau0 < 2 mu_max``, the paper's
-Eq. (23)); :func:`drilltutor.sharp.necessary_radius` shows that this cap, not the friction
+``V' <= -tau0 (V - V_max)`` on the *whole* state space, so ``tau0`` cannot exceed twice the
+decay rate that its functional certifies for the linear loop (``tau0 <= 2 mu_N``, below
+``2 mu_max`` of the paper's Eq. (23) at every order computed).  The cap belongs to the
+functional family, not to the dynamics: the loop's true decay rate is 0.0657, 8.5 ``mu_max``
+(:func:`drilltutor.spectrum.true_decay_rate`).  :func:`drilltutor.sharp.necessary_radius`
+estimates (from simulated trajectories, not a proof) that this cap, not the friction
 description, keeps such certificates above ~6 times the simulated cycle.  Along the cycle
-itself a larger rate would do much better (the cycle-only lower bound falls from 85 at
+itself a larger rate would do much better (the cycle-only estimate falls from 85 at
 ``tau0 = 0.97 * 2 mu_max`` to 62 at twice that rate, N = 5).
 
 Construction.  Let ``(V1, V1_max)`` be a verified ``"shifted"`` certificate (step 1).  Its
@@ -44,8 +47,9 @@ interior point at 1% slack.
 
 Why it stops.  ``sigma (1 - V1 / V1_max)`` helps only *outside* ``Omega1`` and costs
 strictness inside, so ``V2`` must still decay at ``tau2`` everywhere in the large ``Omega1``
-(radius ~150), including states along the slow, weakly damped mode that the true dynamics
-damps at ``mu_max``.  The set ``{V2 <= V2_max}`` has to cover them.  The resulting
+(radius ~150), including the states along which the family's certified decay is slowest
+(long along ``z1~``; the loop itself damps them at 8.5 ``mu_max``, the functional cannot
+prove it).  The set ``{V2 <= V2_max}`` has to cover them.  The resulting
 intersection is longest along ``z1~`` (semi-axis ~126); on the simulated cycle
 ``V2 <= 0.04 V2_max`` and ``dV2/dt + tau2 (V2 - V2_max) <= -0.79 tau2 V2_max``, so the
 cycle is not what binds.

@@ -69,8 +69,9 @@ for ``"shifted"``: the slope information is valid and verified but inactive.  Th
 ``kappa`` is ~``3e-5`` (the Zames-Falb term is almost switched off) and the ``psi`` block of
 ``Pa`` is large (~``6e3``): the LMI keeps the filter state out of ``V`` instead of using it.
 Two torque filters give 154.8 at ``N = 3`` and nothing at ``N = 5``.  Yet the family itself
-has room: :func:`drilltutor.sharp.necessary_radius` with one ``psi`` (pole 0.05) reaches
-~84 on the simulated trajectories against 116 without it.  The loss is that the
+seems to have room: :func:`drilltutor.sharp.necessary_radius` with one ``psi`` (pole 0.05)
+estimates ~84 on the simulated trajectories against ~116 without it (estimates from finite
+trajectories and often inaccurate solves, not proofs).  The loss is that the
 S-procedure must hold for *every* value of the virtual state, whereas along solutions
 ``psi`` is tied to the past of ``z1~``; the only link the LMI sees is the filter dynamics
 (and the monotonicity, which bounds the friction, not ``psi``).
