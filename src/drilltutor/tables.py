@@ -280,7 +280,7 @@ class Table:
 
         def cell(v: object) -> str:
             # a "|" would end the cell; a line break would end the row
-            return " ".join(_fmt(v).split()).replace("|", "\\|")
+            return re.sub(r"(?<!\\)\|", r"\\|", " ".join(_fmt(v).split()))
 
         lines = [f":::{{table}} {' '.join(self.caption.split())}"]
         if self.label:
