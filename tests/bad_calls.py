@@ -7,7 +7,8 @@ other parameters at their defaults (required ones at a valid value).  An outcome
 * ``DrilltutorError``: refused by the library (the wanted answer);
 * ``accepted``: returned normally (the value is legal there, e.g. a huge speed);
 * ``leak: <class>``: any other exception (raised from deep inside);
-* ``timeout``: still running after :data:`TIME_LIMIT` seconds.
+* ``timeout``: still running after :data:`TIME_LIMIT` seconds of CPU time (the process's
+  own, so that a loaded machine does not change the outcome).
 
 Run ``python tests/bad_calls.py`` for the table of counts per class (``--list`` lists the
 leaks); ``tests/test_meta_refusals.py`` asserts that nothing leaks or hangs.
@@ -101,8 +102,8 @@ def run_case(fn: Callable, kwargs: dict) -> tuple[str, float]:
     """The outcome class of one call and its wall time."""
     from drilltutor.errors import DrilltutorError
 
-    old = signal.signal(signal.SIGALRM, _alarm)
-    signal.setitimer(signal.ITIMER_REAL, TIME_LIMIT)
+    old = signal.signal(signal.SIGPROF, _alarm)
+    signal.setitimer(signal.ITIMER_PROF, TIME_LIMIT)
     t = time.perf_counter()
     try:
         with warnings.catch_warnings():
@@ -116,8 +117,8 @@ def run_case(fn: Callable, kwargs: dict) -> tuple[str, float]:
     except BaseException as exc:  # noqa: BLE001 - classified, not handled
         out = f"leak: {type(exc).__name__}"
     finally:
-        signal.setitimer(signal.ITIMER_REAL, 0.0)
-        signal.signal(signal.SIGALRM, old)
+        signal.setitimer(signal.ITIMER_PROF, 0.0)
+        signal.signal(signal.SIGPROF, old)
     return out, time.perf_counter() - t
 
 
@@ -132,10 +133,12 @@ def warm_up() -> None:
     simulate(t_end=0.1)
 
 
-def classify() -> list[tuple[str, str, float]]:
-    """``(label, outcome, seconds)`` of every case."""
+def classify(kinds: tuple[str, ...] | None = None) -> list[tuple[str, str, float]]:
+    """``(label, outcome, seconds)`` of every case (of the bad kinds ``kinds``, default
+    all)."""
     warm_up()
-    return [(label, *run_case(fn, kw)) for label, fn, kw, _ in cases()]
+    return [(label, *run_case(fn, kw)) for label, fn, kw, kind in cases()
+            if kinds is None or kind in kinds]
 
 
 def main(argv: list[str]) -> int:

@@ -140,6 +140,16 @@ def _rows() -> list[Row]:
         Row(("simulate", *base["simulate"], "--kp", "1e300"), EITHER),
         Row(("params", "--omega0", "1e300"), EITHER),
         Row(("params", "--kp", "1e300"), EITHER),
+        # issue 20: negative numbers in any spelling are values; conflicting flags refused;
+        # whole-call work estimated before any work; an unstable loop has no bound
+        Row(("simulate", *base["simulate"], "--ki", "-1e-3"), OK),
+        Row(("simulate", *base["simulate"], "--kp", "-1E-3"), ERR, "kp"),
+        Row(("spectrum", "--kp", "-1e-4"), ERR, "kp"),
+        Row(("bound", "--best", "--tau0", "0.01"), ERR, "tau0"),
+        Row(("bound", "--best", "--form", "printed"), ERR, "form"),
+        Row(("bound", "--best", "--sectors", "stick"), ERR, "sectors"),
+        Row(("bound", "--N", "1", "--ki", "-1e-3"), ERR, "ki", subprocess=True),
+        Row(("stability-map", "--N", "30", "--grid", "60"), ERR, "N", subprocess=True),
     ]
     return rows
 
@@ -181,6 +191,30 @@ def test_cli_row(row: Row, capsys):
 
 
 # --------------------------------------------------------------------------- library rows
+def _api():
+    import drilltutor
+
+    return drilltutor
+
+
+def _sharp():
+    from drilltutor import sharp
+
+    return sharp
+
+
+def _paper():
+    from drilltutor import paper
+
+    return paper
+
+
+def _increasing():
+    from drilltutor.parameters import FrictionParameters, PhysicalParameters, normalize
+
+    return normalize(PhysicalParameters(friction=FrictionParameters(mu_cb=0.8, mu_sb=0.5)))
+
+
 def _lib_rows():
     from drilltutor import parameters as P
     from drilltutor import validate as V
@@ -218,6 +252,28 @@ def _lib_rows():
         ("real_array complex", lambda: V.real_array("ic", [1j, 2]), TypeError, "ic"),
         ("real_array nan", lambda: V.real_array("ic", [np.nan]), ValueError, "ic"),
         ("choice", lambda: V.choice("form", "x", ("printed", "rigorous")), ValueError, "form"),
+        # issue 20: objects of the wrong class refused at the entry, by name
+        ("simulate limits str", lambda: _api().simulate(limits="x"), TypeError, "limits"),
+        ("stability limits", lambda: _api().stability(0, 1e-3, 10.0, limits=3), TypeError,
+         "limits"),
+        ("stability params", lambda: _api().stability(0, 1e-3, 10.0, params="x"), TypeError,
+         "params"),
+        ("sweep options", lambda: _api().sweep_omega0([5.0], options="x"), TypeError,
+         "options"),
+        ("sweep executor", lambda: _api().sweep_omega0([5.0], executor="x"), TypeError,
+         "executor"),
+        ("lumped params", lambda: _api().simulate_lumped(params="x"), TypeError, "params"),
+        ("lumped gains", lambda: _api().simulate_lumped(gains="x"), TypeError, "gains"),
+        ("FrictionLaw params", lambda: _api().FrictionLaw("x"), TypeError, "params"),
+        ("modes fractions", lambda: _sharp().bound_modes(1, fractions=1.0), TypeError,
+         "fractions"),
+        ("modes executor", lambda: _sharp().bound_modes(1, executor="x"), TypeError,
+         "executor"),
+        ("compare methods", lambda: _sharp().compare_methods(1, methods=3), TypeError,
+         "methods"),
+        ("paper label", lambda: _paper().ref("eq:nope"), KeyError, "eq:nope"),
+        ("modes increasing law", lambda: _sharp().bound_modes(1, params=_increasing()),
+         ValueError, "mu_sb >= mu_cb"),
     ]
     good = [
         ("mu_max float32", lambda: P.mu_max(None, f32(1e-3))),

@@ -198,26 +198,15 @@ def test_finished_run_leaves_no_partial_directory(tmp_path):
 def test_sigint_in_a_real_process(tmp_path, workers):
     """A real Ctrl-C (SIGINT) during the computation, also with a process pool: one line on
     stderr (no worker traceback, no leaked-lock warning), exit 130, no files."""
-    import os
     import signal
-    import subprocess
-    import sys
-    import time
 
+    from test_signals import signal_reproduce
+
+    # the signal is sent once the program shows it computes (its partial directory, its
+    # pool workers), not after a fixed sleep: the outcome no longer depends on the machine
+    code, err, _ = signal_reproduce(tmp_path, workers, signal.SIGINT)
     out = tmp_path / "out"
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "drilltutor", "reproduce", str(out), "--quick", "--no-progress",
-         "--workers", workers, "--only", "tab:alpha,fig:kpki"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline and not (
-            out.exists() and any(p.name.startswith(rp.PARTIAL_PREFIX) for p in out.iterdir())):
-        time.sleep(0.05)
-    time.sleep(0.5 if workers == "1" else 3.0)  # let the pool's workers start computing
-    proc.send_signal(signal.SIGINT)
-    _, err = proc.communicate(timeout=120)
-    assert proc.returncode == 130, err
+    assert code == 130, err
     assert err.strip().splitlines() == ["drilltutor reproduce: interrupted; no output written"]
     assert not out.exists()
 

@@ -17,7 +17,8 @@ import sys
 from collections.abc import Sequence
 from typing import NoReturn
 
-__all__ = ["main", "build_parser", "join_negative_values", "EXIT_ERROR", "EXIT_INTERRUPTED"]
+__all__ = ["main", "build_parser", "join_negative_values", "EXIT_ERROR", "EXIT_INTERRUPTED",
+           "EXIT_TERMINATED", "Terminated"]
 
 _GROUPS = ("params", "simulate", "linear", "practical", "reproduce", "spectrum", "hopf", "region")
 
@@ -25,6 +26,28 @@ _GROUPS = ("params", "simulate", "linear", "practical", "reproduce", "spectrum",
 EXIT_ERROR = 2
 #: Exit code after Ctrl-C (128 + SIGINT), as shells use.
 EXIT_INTERRUPTED = 130
+#: Exit code after SIGTERM (128 + SIGTERM).
+EXIT_TERMINATED = 143
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where the program is so that it unwinds as after Ctrl-C: process-pool
+    workers ended, partial files removed (the default action killed the process outright,
+    leaving spawn workers orphaned and a partial directory behind)."""
+
+
+def _on_sigterm(signum, frame) -> None:
+    raise Terminated
+
+
+def _install_sigterm():
+    """Install the SIGTERM handler (main thread only); returns the previous one or None."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return None
+    return signal.signal(signal.SIGTERM, _on_sigterm)
 
 
 class _OneLineError(Exception):
@@ -157,6 +180,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = join_negative_values(list(sys.argv[1:] if argv is None else argv))
     debug = "--debug" in argv
     command = next((a for a in argv if not a.startswith("-")), "")
+    previous = _install_sigterm()
     try:
         parser = build_parser()
         try:
@@ -166,11 +190,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             return EXIT_ERROR
         command = args.command
         return _run(args)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         if debug:
             raise
-        print(f"drilltutor {command}: interrupted", file=sys.stderr)
-        return EXIT_INTERRUPTED
+        word = "terminated" if isinstance(exc, Terminated) else "interrupted"
+        print(f"drilltutor {command}: {word}", file=sys.stderr)
+        return EXIT_TERMINATED if isinstance(exc, Terminated) else EXIT_INTERRUPTED
     except SystemExit:
         raise
     except BaseException as exc:  # noqa: BLE001 -- the one top-level handler
@@ -178,3 +203,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         print(_error_line(command, exc), file=sys.stderr)
         return EXIT_ERROR
+    finally:
+        if previous is not None:
+            import signal
+
+            signal.signal(signal.SIGTERM, previous)

@@ -457,12 +457,13 @@ def _run(args: argparse.Namespace) -> dict:
     try:
         result = reproduce(args.outdir, quick=args.quick, only=only,
                            progress=not args.no_progress, executor=executor)
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:  # SIGINT, or SIGTERM (the CLI's Terminated)
         if executor is not None:
             _stop_pool(executor)
             executor = None
-        print("drilltutor reproduce: interrupted; no output written", file=sys.stderr)
-        raise SystemExit(130) from None
+        word = "terminated" if type(exc).__name__ == "Terminated" else "interrupted"
+        print(f"drilltutor reproduce: {word}; no output written", file=sys.stderr)
+        raise SystemExit(143 if word == "terminated" else 130) from None
     finally:
         if executor is not None:
             executor.shutdown()
