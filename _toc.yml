@@ -17,6 +17,7 @@ parts:
       - file: book/08_stick_slip
       - file: book/09_practical
       - file: book/10_pi_design
+      - file: book/11_own_string
   - caption: Closing
     chapters:
       - file: book/conclusion
