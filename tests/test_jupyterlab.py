@@ -138,7 +138,7 @@ def lab_server(root: Path):
             env=env, stdout=log, stderr=subprocess.STDOUT, cwd=root)
     url = f"http://127.0.0.1:{port}"
     try:
-        deadline = time.monotonic() + 120
+        deadline = time.monotonic() + 300  # a loaded CI machine
         while True:
             try:
                 urllib.request.urlopen(f"{url}/api/status?token={token}", timeout=5)
