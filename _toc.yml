@@ -16,6 +16,7 @@ parts:
       - file: book/07_theorem1
       - file: book/08_stick_slip
       - file: book/09_practical
+      - file: book/09b_beyond
       - file: book/10_pi_design
   - caption: Closing
     chapters:
