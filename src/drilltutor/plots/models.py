@@ -302,7 +302,8 @@ def profiles_figure(result: SimulationResult, times: Sequence[float]) -> Figure:
 
 
 def profile_animation_html(
-    result: SimulationResult, *, frames: int = 60, fps: int = 8, dpi: int = DPI
+    result: SimulationResult, *, frames: int = 60, fps: int = 8, dpi: int = DPI,
+    start: float | None = None,
 ) -> str:
     """A kernel-free animation of ``phi_t(x, t)`` travelling along the pipe.
 
@@ -317,6 +318,10 @@ def profile_animation_html(
         Number of frames (at most 200) and playback speed [frames/s].
     dpi
         Unused (the figure is vector); kept so existing calls keep working.
+    start
+        Time [s] of the frame shown first (the nearest one); default: the first frame whose
+        profile departs from a constant by 5 % of the speed range, so that a start from rest
+        does not open on a flat, empty-looking line.
 
     Returns
     -------
@@ -356,7 +361,13 @@ def profile_animation_html(
                   "range": [lo - pad, hi + pad]},
         "legend": {"orientation": "h", "x": 0.0, "y": -0.33, "yanchor": "top"},
     }
-    kf = build([Control("t", "time t [s]", stamps, 0, fmt="{:.2f}", play_fps=float(fps))],
+    if start is None:
+        spread = np.nanmax(pt[idx], axis=1) - np.nanmin(pt[idx], axis=1)
+        moving = np.flatnonzero(spread > 0.05 * (hi - lo + 1e-9))
+        first = int(moving[0]) if moving.size else 0
+    else:
+        first = int(np.argmin(np.abs(np.asarray(stamps) - float(start))))
+    kf = build([Control("t", "time t [s]", stamps, first, fmt="{:.2f}", play_fps=float(fps))],
                frame, traces, layout,
                alt="Animation: angular speed along the pipe, from the rotary table (x = 0) "
                    "to the bit (x = 1), as the torsional wave travels")
