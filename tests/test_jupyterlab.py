@@ -56,9 +56,10 @@ from test_browser import CHROMIUM, CHROMIUM_ARGS  # the one way to start Debian'
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "_build" / "jupyterlab"
 SHOTS = ROOT / "_build" / "screenshots" / "jupyterlab"
-#: the chapters run here: book/NN_*.ipynb from chapter 2 on (chapter 1 has no explorer)
+#: the chapters run here: book/NN_*.ipynb and book/NNx_*.ipynb (an inserted chapter such as
+#: 09b) from chapter 2 on
 NOTEBOOKS = sorted(p.relative_to(ROOT).as_posix()
-                   for p in (ROOT / "book").glob("[0-9][0-9]_*.ipynb") if int(p.name[:2]) >= 2)
+                   for p in (ROOT / "book").glob("[0-9][0-9]*_*.ipynb") if int(p.name[:2]) >= 2)
 RUN_TIMEOUT_S = 420        # one notebook's Restart & Run All (the slowest chapter runs ~80 s)
 ANSWER_BUDGET_S = 10.0     # an explorer answers in 1 s at its defaults; margin for a loaded CI
 #: requests leaving 127.0.0.1 that may be blocked without failing the test (none so far:
