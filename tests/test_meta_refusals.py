@@ -22,9 +22,10 @@ KNOWN = {
     "drilltutor.sharp.necessary_radius(",
     "drilltutor.characteristic_function(s=",
     "drilltutor.bode_models(omega=",
+    "drilltutor.rightmost_roots(seeds_per_unit=",
 }
 #: Parameters whose wrong type is truthy and runs the default (valid) work: slow, not a leak.
-SLOW_DEFAULT_WORK = ("(progress=", "(linear=")
+SLOW_DEFAULT_WORK = ("(progress=", "(linear=", "sharp.run_method(fractions=")
 
 
 @pytest.fixture(scope="module")

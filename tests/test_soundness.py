@@ -110,7 +110,7 @@ def test_stick_still_answers_and_best_bound_falls_back_to_it():
 
 
 def test_a_constant_law_is_inside_the_assumptions():
-    from drilltutor.sharp._modes import friction_shape_violation
+    from drilltutor.sharp._assumptions import friction_shape_violation
 
     assert friction_shape_violation(FrictionParameters()) is None
     assert friction_shape_violation(FrictionParameters(mu_cb=0.6, mu_sb=0.6)) is None

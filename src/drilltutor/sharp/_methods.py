@@ -47,15 +47,8 @@ from typing import Any
 from .. import validate
 from ..operating import OperatingPoint, as_point
 from ..parameters import NormalizedParameters
-from ._modes import (
-    SHAPE_METHODS,
-    ModeOptions,
-    check_friction_shape,
-    friction_shape_violation,
-    radius_from_certificate,
-    solve_modes,
-    verify_modes,
-)
+from ._assumptions import SHAPE_METHODS, check_friction_shape, friction_shape_violation
+from ._modes import ModeOptions, radius_from_certificate, solve_modes, verify_modes
 from ._nested import NestedOptions, radius_nested, solve_nested, verify_nested
 from ._slope import SlopeOptions, radius_slope, solve_slope, verify_slope
 

@@ -106,6 +106,7 @@ from numpy.typing import NDArray
 
 from ..friction import FrictionLaw
 from ..theorem1 import S_N, gamma_extra, he, theta_N
+from ._assumptions import check_friction_shape
 
 if TYPE_CHECKING:  # drilltutor.practical imports cvxpy: load it on first use only
     from ..practical import PracticalMatrices
@@ -208,64 +209,6 @@ class ModeCertificate(FamilyFields):
 
 def _friction(pm: PracticalMatrices):
     return pm.m.params.friction
-
-
-#: Methods whose proofs use the sign, tangent and concavity facts of a friction law that
-#: decreases from ``mu_sb`` to ``mu_cb`` (the ``"stick"`` and ``"piecewise"`` sector sets
-#: use only its range, or its chord and tangent on either shape).
-SHAPE_METHODS: tuple[str, ...] = ("modes", "shifted", "lure", "slope", "nested")
-
-
-def friction_shape_violation(friction) -> str | None:
-    """Why a friction law is outside the assumptions of :data:`SHAPE_METHODS` (or ``None``).
-
-    Parameters
-    ----------
-    friction : FrictionParameters
-        The constants of the paper's Eq. (2).
-
-    Returns
-    -------
-    str or None
-        ``None`` when ``T_nl`` is non-increasing and convex on ``theta > 0`` (``mu_sb >=
-        mu_cb``, ``gamma_b >= 0``, ``T_sb > 0``), else the reason in one line.
-    """
-    fr = friction
-    vals = (fr.T_sb, fr.mu_cb, fr.mu_sb, fr.gamma_b)
-    if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in vals):
-        return "the friction constants T_sb, mu_cb, mu_sb, gamma_b must be finite numbers"
-    if fr.T_sb <= 0 or fr.gamma_b < 0 or fr.mu_cb <= 0:
-        return "the friction law needs T_sb > 0, mu_cb > 0 and gamma_b >= 0"
-    if fr.mu_sb < fr.mu_cb:
-        return (f"the friction law must decrease from mu_sb to mu_cb (mu_sb >= mu_cb), got "
-                f"mu_sb = {fr.mu_sb:g} < mu_cb = {fr.mu_cb:g}")
-    return None
-
-
-def check_friction_shape(method: str, friction) -> None:
-    """Refuse (one line) a method of :data:`SHAPE_METHODS` outside its friction assumptions.
-
-    Parameters
-    ----------
-    method : str
-        The method's name (any other name is not checked).
-    friction : FrictionParameters
-        The friction constants.
-
-    Raises
-    ------
-    AssumptionError
-        When :func:`friction_shape_violation` finds a reason.
-    """
-    if method not in SHAPE_METHODS:
-        return
-    why = friction_shape_violation(friction)
-    if why is not None:
-        from ..errors import AssumptionError
-
-        raise AssumptionError(f"method {method!r} uses the sign, tangent and concavity facts "
-                              f"of a decreasing friction law: {why}; method 'stick' (or "
-                              f"'piecewise') still applies")
 
 
 def potential(pm: PracticalMatrices, z: NDArray | float) -> NDArray[np.float64]:

@@ -134,7 +134,7 @@ def compare_methods(N: int, point: OperatingPoint | None = None, *,
     for m in methods:
         validate.choice("methods", m, METHODS)
     from ..parameters import normalize
-    from ._modes import check_friction_shape
+    from ._assumptions import check_friction_shape
 
     for m in methods:  # refuse before any simulation or solve
         check_friction_shape(m, (normalize() if params is None else params).friction)
