@@ -14,6 +14,7 @@ with jupyterlab-myst does when it runs a Markdown cell -- and stored in the cell
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 import time
 from pathlib import Path
@@ -106,6 +107,34 @@ def sync_figure_twins(nb) -> None:
     nb.cells = out
 
 
+TABLE_TWIN_TAGS = ["table-twin", "remove-cell"]
+_TABLE = re.compile(r"^:::\{table\} (?P<caption>.*)\n(?::name: (?P<name>\S+)\n)?")
+
+
+def sync_table_twins(nb) -> None:
+    """After every code cell that displayed a captioned, labelled table
+    (``drilltutor.tables.table(..., label=...)``), a Markdown twin tagged ``table-twin`` and
+    ``remove-cell``: a ``{table}`` with that caption and label under the output, so that
+    JupyterLab numbers it and resolves ``{numref}`` to it; the book drops the twin and
+    numbers the output's own MyST table.
+    """
+    cells = [c for c in nb.cells if "table-twin" not in c.metadata.get("tags", [])]
+    out = []
+    for cell in cells:
+        out.append(cell)
+        if cell.cell_type != "code":
+            continue
+        for o in cell.get("outputs", []):
+            m = _TABLE.match(str(o.get("data", {}).get("text/markdown", "")))
+            if m and m["name"]:
+                twin = nbformat.v4.new_markdown_cell(
+                    f":::{{table}} {m['caption']}\n:label: {m['name']}\n"
+                    "The table above, as this run computed it.\n:::")
+                twin.metadata["tags"] = list(TABLE_TWIN_TAGS)
+                out.append(twin)
+    nb.cells = out
+
+
 def execute(path: Path, timeout: int = 1800) -> float:
     nb = nbformat.read(path, as_version=4)
     sync_figure_twins(nb)
@@ -114,6 +143,7 @@ def execute(path: Path, timeout: int = 1800) -> float:
     InlineClient(nb, path, timeout=timeout, kernel_name="python3",
                  resources={"metadata": {"path": str(path.parent)}}).execute()
     strip_live_views(nb)
+    sync_table_twins(nb)
     nbformat.write(nb, path)
     return time.perf_counter() - t0
 
@@ -122,11 +152,19 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("notebooks", nargs="*", type=Path)
     ap.add_argument("--all", action="store_true", help="every notebook under book/")
+    ap.add_argument("--twins", action="store_true",
+                    help="only refresh the figure and table twins from the stored outputs")
     args = ap.parse_args(argv)
     paths = sorted((ROOT / "book").glob("*.ipynb")) if args.all else args.notebooks
     if not paths:
         ap.error("name notebooks or --all")
     for p in paths:
+        if args.twins:
+            nb = nbformat.read(p, as_version=4)
+            sync_figure_twins(nb)
+            sync_table_twins(nb)
+            nbformat.write(nb, p)
+            continue
         print(f"{p}: {execute(p):.1f} s", flush=True)
     return 0
 
