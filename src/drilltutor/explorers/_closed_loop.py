@@ -79,7 +79,7 @@ def _summary(abscissa: float, kp: float, delay: float) -> str:
 def closed_loop_explorer(
     *,
     omega0: tuple[float, ...] = (2.0, 5.0, 10.0),
-    kp: tuple[float, ...] = (5e-4, 1e-3, 3e-3),
+    kp: tuple[float, ...] = (1e-3, 3e-3),
     ki: tuple[float, ...] = (10.0,),
     delay: tuple[float, ...] = (0.0, 0.02),
     im_max: float = 20.0,
