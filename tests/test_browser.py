@@ -78,7 +78,9 @@ def _source_counts(doc: str) -> dict[str, int]:
     path = ROOT / f"{doc}.ipynb"
     if path.exists():
         nb = json.loads(path.read_text())
-        md = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "markdown")
+        # cells the book drops (the figure and table twins written for JupyterLab) declare nothing
+        md = "\n".join("".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "markdown"
+                       and "remove-cell" not in c.get("metadata", {}).get("tags", []))
         figs = sum(1 for c in nb["cells"] if c["cell_type"] == "code"
                    and c.get("metadata", {}).get("mystnb", {}).get("figure"))
     else:
