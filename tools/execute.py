@@ -102,6 +102,7 @@ def sync_figure_twins(nb) -> None:
         if cell.cell_type == "code" and fig.get("caption"):
             lines = [":::{figure}"] + ([f":label: {fig['name']}"] if fig.get("name") else [])
             twin = nbformat.v4.new_markdown_cell("\n".join([*lines, fig["caption"], ":::"]))
+            twin.id = f"{cell.get('id', 'cell')}-fig"[:64]  # stable: no churn between runs
             twin.metadata["tags"] = list(TWIN_TAGS)
             out.append(twin)
     nb.cells = out
@@ -124,12 +125,13 @@ def sync_table_twins(nb) -> None:
         out.append(cell)
         if cell.cell_type != "code":
             continue
-        for o in cell.get("outputs", []):
+        for k, o in enumerate(cell.get("outputs", [])):
             m = _TABLE.match(str(o.get("data", {}).get("text/markdown", "")))
             if m and m["name"]:
                 twin = nbformat.v4.new_markdown_cell(
                     f":::{{table}} {m['caption']}\n:label: {m['name']}\n"
                     "The table above, as this run computed it.\n:::")
+                twin.id = f"{cell.get('id', 'cell')}-tab{k}"[:64]
                 twin.metadata["tags"] = list(TABLE_TWIN_TAGS)
                 out.append(twin)
     nb.cells = out
