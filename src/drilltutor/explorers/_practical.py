@@ -135,7 +135,8 @@ def practical_explorer(
         compute=compute, traces=traces,
         layout=plot_layout("time t [s]", ylabel,
                            xaxis={"title": {"text": "time t [s]"}, "range": [0, t_end]},
-                           yaxis={"title": {"text": ylabel}, "type": "log"}),
+                           # powers of ten only: Plotly labels minor log ticks in a small font
+                           yaxis={"title": {"text": ylabel}, "type": "log", "dtick": 1}),
         alt="The distance to the equilibrium from rest against time on a log scale, with the "
             "certified radius of the chosen method and the simulated attractor as horizontal lines",
     )
