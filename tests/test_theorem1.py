@@ -262,6 +262,9 @@ class _StubProblem:
     def solve(self, **kwargs):
         return None
 
+    def variables(self):  # the values stay on the LMI's own variables (read by the re-check)
+        return []
+
 
 def test_inaccurate_status_is_inconclusive():
     lmi = t1.Theorem1LMI(P0, 1e-3, 10.0, 1)
