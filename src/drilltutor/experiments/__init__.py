@@ -14,7 +14,10 @@ object.  ``drilltutor.report`` (numbers.json, the paper-vs-drilltutor comparison
   :func:`high_speed_run` (Fig. 7b), :func:`stick_slip_runs` (Fig. 7c);
 * practical stability (:mod:`.practical`): :func:`xbound_order` (Fig. 8),
   :func:`xbound_omega0` (Fig. 9), :func:`energy_vs_bound` (Fig. 10),
-  :func:`best_ki` (Fig. 11a), :func:`best_kp` (Fig. 11b).
+  :func:`best_ki` (Fig. 11a), :func:`best_kp` (Fig. 11b);
+* stored results (:mod:`.stored`): the heaviest computations of the book, written to
+  ``book/data`` by ``python -m drilltutor.experiments store NAME`` and read back by
+  :func:`load_stored`.
 """
 
 from __future__ import annotations
@@ -55,6 +58,7 @@ from .simulations import StickSlipRuns as StickSlipRuns
 from .simulations import basin_runs as basin_runs
 from .simulations import high_speed_run as high_speed_run
 from .simulations import stick_slip_runs as stick_slip_runs
+from .stored import load_stored as load_stored
 
 __all__ = [
     "FULL", "QUICK", "Resolution", "resolution",
@@ -66,4 +70,5 @@ __all__ = [
     "FIG9_TAU0", "PRINTED_PROCEDURE", "RIGOROUS_STICK", "BoundOptions",
     "BestKi", "BestKp", "EnergyVsBound", "XboundOmega0", "XboundOrder",
     "best_ki", "best_kp", "energy_vs_bound", "xbound_omega0", "xbound_order",
+    "load_stored",
 ]

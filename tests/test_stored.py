@@ -1,0 +1,129 @@
+"""The stored results under book/data: written by the library's command, current, read back whole.
+
+Each shipped file is re-made in part (a slice of the same computation, same arguments) and
+compared with the stored values; a change in the library that moves a stored number fails here
+until ``python -m drilltutor.experiments store NAME --out book/data`` is run again.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from drilltutor import PAPER_POINT, OperatingPoint
+from drilltutor.errors import ParameterError
+from drilltutor.experiments import load_stored, stored
+from drilltutor.experiments.__main__ import main
+
+DATA = Path(__file__).resolve().parents[1] / "book" / "data"
+RTOL = 1e-4  # the book prints at most four significant digits of these numbers
+
+
+def _doc(name):
+    return json.loads((DATA / f"{name}.json").read_text())
+
+
+@pytest.mark.parametrize("name", sorted(stored.ENTRIES))
+def test_shipped_files_record_the_command_that_made_them(name):
+    doc = _doc(name)
+    assert doc["name"] == name and doc["format"] == stored.FORMAT
+    assert doc["made_by"] == f"python -m drilltutor.experiments store {name}"
+
+
+def test_two_sided_row_solved_again_gives_the_stored_row():
+    ts = load_stored(DATA / "two_sided.json")
+    assert ts.kps.tolist() == list(stored.TWO_SIDED_KPS)
+    assert ts.kis.tolist() == list(stored.TWO_SIDED_KIS)
+    assert ts.mu_asked == float(f"{np.median(ts.exact_rates):.2g}")
+    row = 2
+    again = stored.two_sided(ts.kps[row:row + 1], ts.kis, (0, 6), mu=ts.mu_asked)
+    np.testing.assert_allclose(again.exact_rates[0], ts.exact_rates[row], rtol=1e-9)
+    for mine, theirs in ((again.at_zero, ts.at_zero), (again.at_mu, ts.at_mu)):
+        for m in mine.maps:
+            st = theirs.maps[m.N]
+            assert st.N == m.N and st.mu == m.mu
+            assert st.verdicts[row].tolist() == m.verdicts[0].tolist()
+            assert st.exact[row].tolist() == m.exact[0].tolist()
+    # the soundness the chapter states: no certified cell outside the exact region
+    assert sum(ts.at_zero.certified_but_unstable) + sum(ts.at_mu.certified_but_unstable) == 0
+
+
+def test_kpki_map_row_solved_again_gives_the_stored_row():
+    from drilltutor.experiments import _engines as E
+    from drilltutor.experiments.linear import _true_ok_job
+
+    fig6 = load_stored(DATA / "kpki_map.json")
+    assert fig6.kps.size == fig6.kis.size == stored.KPKI_POINTS and fig6.mu_fraction == 0.99
+    row = 3
+    kp = float(fig6.kps[row])
+    for form, st in (("printed", fig6.printed), ("rigorous", fig6.rigorous)):
+        again = E.stability_map([kp], fig6.kis, 5, form, 0.99)
+        assert (st.N, st.form, st.mu) == (again.N, again.form, again.mu)
+        assert again.verdicts[0].tolist() == st.verdicts[row].tolist()
+    assert _true_ok_job((kp, tuple(fig6.kis.tolist()), 0.99)) == fig6.true_ok[row].tolist()
+    # the rigorous form never certifies a cell the spectrum rejects
+    assert not np.any(fig6.rigorous.feasible & ~fig6.true_ok)
+
+
+def test_methods_stick_row_solved_again_gives_the_stored_row():
+    from drilltutor.sharp import run_method
+
+    mt = load_stored(DATA / "methods.json")
+    assert [r.method for r in mt.rows] == list(stored.METHODS)
+    assert mt.N == 5 and mt.point == PAPER_POINT
+    assert mt.simulation is not None and mt.attractor == mt.simulation.worst
+    row = mt.rows[0]
+    again = run_method("stick", 5, PAPER_POINT)
+    assert again.verdict == row.verdict
+    assert math.isclose(again.bound_H, row.bound_H, rel_tol=RTOL)
+    assert math.isclose(row.ratio, row.bound_H / mt.attractor, rel_tol=1e-12)
+    assert not any(r.below for r in mt.rows)
+
+
+def test_bound_sweep_attractor_simulated_again_gives_the_stored_one():
+    from drilltutor.sharp import simulated_attractor
+
+    sw = load_stored(DATA / "bound_sweep.json")
+    assert [q.omega0 for q in sw.points] == list(stored.SWEEP_OMEGA0)
+    assert all(b.point == q for b, q in zip(sw.best, sw.points, strict=True))
+    # the cheapest slice: one set point's simulations, one initial condition
+    q = sw.points[-1]
+    again = simulated_attractor(q, ics=("rest",))
+    assert math.isclose(again.max_H["rest"], sw.attractors[-1].max_H["rest"],
+                        rel_tol=RTOL, abs_tol=1e-9)
+    # every certified ball contains its simulated attractor
+    assert all(b.bound_H > a.worst for b, a in zip(sw.best, sw.attractors, strict=True))
+
+
+def test_store_and_load_round_trip(tmp_path, monkeypatch):
+    small = stored.two_sided([0.0, 0.1], [1.0, 10.0], (0,), mu=0.05)
+    monkeypatch.setitem(stored.ENTRIES, "two_sided", lambda: small)
+    assert main(["store", "two_sided", "--out", str(tmp_path)]) == 0
+    back = load_stored(tmp_path / "two_sided.json")
+    assert np.array_equal(back.exact_rates, small.exact_rates) and back.mu_asked == 0.05
+    for a, b in zip(back.at_zero.maps + back.at_mu.maps, small.at_zero.maps + small.at_mu.maps,
+                    strict=True):
+        assert (a.N, a.mu, a.form) == (b.N, b.mu, b.form)
+        assert np.array_equal(a.verdicts, b.verdicts) and np.array_equal(a.exact, b.exact)
+        assert np.array_equal(a.certified, b.certified)
+
+
+def test_bad_names_and_files_are_refused(tmp_path):
+    with pytest.raises(ParameterError, match="name must be one of"):
+        stored.compute("nope")
+    bad = tmp_path / "x.json"
+    bad.write_text(json.dumps({"format": 1, "name": "nope", "data": {}}))
+    with pytest.raises(ParameterError, match="path must be a file written by"):
+        load_stored(bad)
+    with pytest.raises(SystemExit) as e:
+        main(["store", "nope"])
+    assert e.value.code == 2
+
+
+def test_operating_points_survive_the_file():
+    d = stored._pt(OperatingPoint(7.5, 2e-3, 3.0))
+    assert stored._point(json.loads(json.dumps(d))) == OperatingPoint(7.5, 2e-3, 3.0)
