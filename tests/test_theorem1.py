@@ -266,23 +266,103 @@ class _StubProblem:
         return []
 
 
+class _CvxpyLMI(t1.Theorem1LMI):
+    """The cvxpy reference path of Theorem 1."""
+
+    backend = "cvxpy"
+
+
+class _StubFamily:
+    """Stands in for the Clarabel-direct data: returns a fixed status and solution."""
+
+    def __init__(self, status, sol):
+        self.status, self.sol = status, sol
+
+    def solve(self, mu):
+        from drilltutor.lmi import SolveInfo
+
+        return SolveInfo(self.status, math.nan), self.sol
+
+
 def test_inaccurate_status_is_inconclusive():
-    lmi = t1.Theorem1LMI(P0, 1e-3, 10.0, 1)
+    lmi = _CvxpyLMI(P0, 1e-3, 10.0, 1)
     assert lmi.solve(0.0).feasible
     lmi.problem = _StubProblem("optimal_inaccurate")
     cert = lmi.solve(0.0)
     assert cert.verdict == "inconclusive" and cert.status == "optimal_inaccurate"
 
 
+def test_inaccurate_status_is_inconclusive_clarabel_direct():
+    lmi = t1.Theorem1LMI(P0, 1e-3, 10.0, 1)
+    assert lmi.solve(0.0).feasible
+    _, sol = lmi._family.solve(0.0)
+    lmi._family = _StubFamily("optimal_inaccurate", sol)
+    cert = lmi.solve(0.0)
+    assert cert.verdict == "inconclusive" and cert.status == "optimal_inaccurate"
+
+
 def test_failed_recheck_is_inconclusive():
     """Solver says optimal with a large margin, but the returned matrices are wrong."""
-    lmi = t1.Theorem1LMI(P0, 1e-3, 10.0, 1)
+    lmi = _CvxpyLMI(P0, 1e-3, 10.0, 1)
     assert lmi.solve(0.0).feasible
     lmi.P.value = -lmi.P.value
     lmi.t.value = 0.1
     lmi.problem = _StubProblem("optimal")
     cert = lmi.solve(0.0)
     assert cert.t == 0.1 and cert.verdict == "inconclusive"
+
+
+def test_failed_recheck_is_inconclusive_clarabel_direct():
+    lmi = t1.Theorem1LMI(P0, 1e-3, 10.0, 1)
+    assert lmi.solve(0.0).feasible
+    _, (P, S, R, Q, _t) = lmi._family.solve(0.0)
+    lmi._family = _StubFamily("optimal", (-P, S, R, Q, 0.1))
+    cert = lmi.solve(0.0)
+    assert cert.t == 0.1 and cert.verdict == "inconclusive"
+
+
+@pytest.mark.parametrize("N", [0, 1, 3])
+@pytest.mark.parametrize("form", ["rigorous", "printed"])
+def test_clarabel_direct_agrees_with_cvxpy(N, form):
+    """Same verdict and optimal margin on a grid of gains and rates, both forms."""
+    for kp, ki in [(1e-3, 10.0), (0.02, 100.0), (0.0, 0.5), (0.05, 500.0), (1e-3, -5.0)]:
+        direct = t1.Theorem1LMI(P0, kp, ki, N, form)
+        ref = _CvxpyLMI(P0, kp, ki, N, form)
+        for mu in (0.0, 0.002, 0.02):
+            a, b = direct.solve(mu), ref.solve(mu)
+            assert a.verdict == b.verdict, (kp, ki, mu, a.status, b.status)
+            if b.verdict == "feasible":
+                assert a.t == pytest.approx(b.t, rel=1e-4, abs=1e-9)
+                assert a.margins["theta"] < 0 and a.margins["P_plus_S"] > 0
+
+
+def test_clarabel_direct_data_match_the_matrices():
+    """The conic data equal the numpy matrices at random points (both forms, N = 2)."""
+    from drilltutor.lmi._conic import svec
+    from drilltutor.theorem1._direct import build_family
+
+    rng = np.random.default_rng(3)
+    for form in ("rigorous", "printed"):
+        lmi = t1.Theorem1LMI(P0, 0.02, 100.0, 2, form)
+        fam = build_family(lmi.m, np.diag(lmi._T), form)
+        for mu in (0.0, 0.01, 1.3):
+            x = rng.normal(size=fam.n)
+            s = fam.family.b - (fam.family.A0 + mu * fam.family.A1) @ x
+            want = np.concatenate([svec(M) for M in fam.blocks(x, mu)])
+            np.testing.assert_allclose(s[5:], want, rtol=1e-10, atol=1e-10)
+
+
+def test_decay_rate_clarabel_direct_agrees_with_cvxpy(monkeypatch):
+    """The certified rate is the same (within tol) on both paths."""
+    from drilltutor.theorem1 import _decay
+
+    for N in (0, 2):
+        a = t1.decay_rate(N, 1e-3, 10.0, params=P0, tol=1e-5)
+        with monkeypatch.context() as mp:
+            mp.setattr(_decay, "Theorem1LMI", _CvxpyLMI)
+            b = t1.decay_rate(N, 1e-3, 10.0, params=P0, tol=1e-5)
+        assert a.certified and b.certified
+        assert a.mu == pytest.approx(b.mu, abs=2e-5)
 
 
 def test_decay_rate_mu_start_zero_refused_not_hung():

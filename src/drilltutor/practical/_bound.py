@@ -64,7 +64,8 @@ class PracticalBound(_Certificate):
     t_min, t_max : float
         Sector bounds of Lemma 3 [N m].
     n_solves : int
-        Number of LMI solves of the ``tau0`` search.
+        Number of LMI solves of the ``tau0`` search (trials, unit rescalings and the
+        phase-2 certification together).
     stick_gap, delay_robust
         As above.
     tau0_trace : tuple of (float, float)
@@ -120,39 +121,144 @@ def _search_paper(ev: _Evaluator, tau_max: float, opts: BoundOptions):
     return best, trace
 
 
-def _search_optimal(ev: _Evaluator, tau_max: float, opts: BoundOptions, xatol: float = 1e-3):
-    """Coarse geometric grid over ``(0, 2 mu_max)`` then bounded Brent around the best."""
-    from scipy.optimize import minimize_scalar
+#: Geometric descent factor of the optimal search's sweep below its points near 2 mu_max.
+_DESCENT = 1.0 / 3.0
+#: Fraction of 2 mu_max solved first (a bound exists there in every case seen): its answer
+#: fixes the state unit of the search's solves.
+_ANCHOR = 1e-2
+#: Smallest fraction of 2 mu_max the sweep tries.
+_FLOOR = 1e-3
+#: Tolerance of the optimal search on ``ln tau0`` (0.5 %).
+_XTOL = 5e-3
+#: Tolerance of the optimal search on ``ln X_bound`` (0.1 %).
+_FTOL = 1e-3
+#: Refinement steps of the optimal search at most (the loop terminates).
+_MAX_REFINE = 24
+#: Phase-2 certifications tried at most (best trial first).
+_MAX_CERTIFY = 3
 
+
+def _usable(res: dict[str, Any], margin: float) -> bool:
+    """A trial the search may move on: an accurate answer with a bound whose re-checked
+    margins are violated by no more than rounding (it is certified later, in phase 2)."""
+    m = res["margins"]
+    return (res["status"] == "optimal" and math.isfinite(res["X_raw"]) and bool(m)
+            and min(m.values()) > -margin)
+
+
+def _sweep(tau_max: float, n_grid: int) -> list[float]:
+    """Downward trial fractions: ``n_grid`` points ``1 - geomspace(5e-3, 0.5)`` near
+    ``2 mu_max`` (where the optimum sits for N >= 2), then a geometric descent by
+    :data:`_DESCENT` down to :data:`_FLOOR`."""
+    fr = list(1.0 - np.geomspace(5e-3, 0.5, n_grid))
+    while fr[-1] * _DESCENT >= _FLOOR * 0.999:
+        fr.append(fr[-1] * _DESCENT)
+    return [tau_max * f for f in fr]
+
+
+def _refine(g, a: float, b: float, c: float, fa: float, fb: float, fc: float,
+            xtol: float, ftol: float) -> None:
+    """Safeguarded bisection / parabolic / golden minimisation of ``g`` (on ``ln tau0``)
+    from a bracket ``a < b < c`` with ``fb <= fa``, ``fb <= fc`` (``inf`` allowed at the
+    ends, where the solver gave no usable answer).
+
+    The side next to an infeasible end is bisected first (it locates the feasibility
+    edge, next to which the optimum usually sits); then a parabola through three finite
+    values when its vertex falls well inside and the last parabolic step shrank the
+    bracket, a golden step otherwise.  Stops when the bracket is narrower than ``xtol`` or
+    its finite ends are within ``ftol`` of ``fb`` (``ln X``: a relative tolerance on the
+    bound), after :data:`_MAX_REFINE` steps at most."""
+    gold = 0.381966
+    last_width = math.inf
+    for _ in range(_MAX_REFINE):
+        width = c - a
+        if width <= xtol:
+            return
+        if not math.isfinite(fc) and c - b > xtol:
+            x = 0.5 * (b + c)
+        elif not math.isfinite(fa) and b - a > xtol:
+            x = 0.5 * (a + b)
+        else:
+            ends = [f - fb for f in (fa, fc) if math.isfinite(f)]
+            if ends and max(ends) <= ftol:
+                return
+            x = math.nan
+            if all(math.isfinite(v) for v in (fa, fb, fc)) and width < 0.75 * last_width:
+                num = (b - a) ** 2 * (fb - fc) - (b - c) ** 2 * (fb - fa)
+                den = (b - a) * (fb - fc) - (b - c) * (fb - fa)
+                if den != 0:
+                    x = b - 0.5 * num / den
+                if not (a + 0.05 * width < x < c - 0.05 * width) or abs(x - b) < 0.25 * xtol:
+                    x = math.nan
+            if math.isnan(x):
+                right = (c - b) if math.isfinite(fc) else 0.0  # the edge side is located
+                x = b + gold * (c - b) if right >= b - a else b - gold * (b - a)
+            last_width = width
+        fx = g(x)
+        if fx < fb:
+            if x > b:
+                a, fa = b, fb
+            else:
+                c, fc = b, fb
+            b, fb = x, fx
+        elif x > b:
+            c, fc = x, fx
+        else:
+            a, fa = x, fx
+
+
+def _search_optimal(ev: _Evaluator, tau_max: float, opts: BoundOptions, xtol: float = _XTOL):
+    """Minimise the solver's ``X_bound(tau0)`` over ``(0, 2 mu_max)``, then certify.
+
+    A first solve at :data:`_ANCHOR` fixes the state unit (other units are tried there, and
+    at later trials until one answers); a downward sweep (:func:`_sweep`) stops at the
+    first bracket of the minimum; a
+    safeguarded parabolic / bisection / golden search (:func:`_refine`) narrows it on
+    ``ln tau0`` to :data:`_XTOL`.  The trials are phase-1 solves (maximise ``eps``), read
+    only as the solver's answer; the best ones are then certified by a phase-2 solve
+    (:meth:`_Evaluator.certify`: the largest common margin at nearly the same ``eps``) and
+    decided on their numpy re-check.  An answer that fails it is never called feasible.
+    """
     trace: list[tuple[float, float]] = []
     cache: dict[float, dict[str, Any]] = {}
 
     def run(t: float) -> dict[str, Any]:
         if t not in cache:
-            cache[t] = ev(t)
+            cache[t] = ev(t, search=True)
             trace.append((t, cache[t]["X"]))
         return cache[t]
 
-    grid = tau_max * (1.0 - np.geomspace(1.0, 1e-3, opts.n_grid))  # dense near 2 mu_max
-    grid = np.concatenate([tau_max * np.array([1e-2, 0.3]), grid[1:]])
-    grid = np.unique(grid[(grid > 0) & (grid < tau_max)])
-    results = [run(float(t)) for t in grid]
-    feas = [i for i, r in enumerate(results) if r["verdict"] == "feasible"]
-    if not feas:
-        return min(results, key=lambda r: r["X"]), trace
-    i = min(feas, key=lambda j: results[j]["X"])
-    lo = float(grid[i - 1]) if i > 0 else 0.5 * float(grid[0])
-    hi = float(grid[i + 1]) if i + 1 < len(grid) else 0.5 * (float(grid[i]) + tau_max)
-    penalty = 10.0 * results[i]["X"]
+    def g(u: float) -> float:
+        r = run(tau_max * math.exp(u))
+        return math.log(r["X_raw"]) if _usable(r, opts.margin) else math.inf
 
-    def objective(t: float) -> float:
-        x = run(float(t))["X"]
-        return x if math.isfinite(x) else penalty
-
-    minimize_scalar(objective, bounds=(lo, hi), method="bounded",
-                    options={"xatol": xatol * tau_max, "maxiter": 20})
+    g(math.log(_ANCHOR))  # fixes the state unit (other units tried until one answers)
+    pts: list[tuple[float, float]] = []  # (u, g), descending u
+    for t in _sweep(tau_max, opts.n_grid):
+        u = math.log(t / tau_max)
+        pts.append((u, g(u)))
+        finite = [i for i, (_, v) in enumerate(pts) if math.isfinite(v)]
+        if finite and pts[-1][1] > min(pts[i][1] for i in finite):
+            break  # the values rise again below the best: bracketed
+    vals = [v for _, v in pts]
+    i = int(np.argmin(vals))
+    if math.isfinite(vals[i]) and i + 1 < len(pts):
+        # best at the top of the sweep: the bracket reaches 2 mu_max (1 - 1e-5), whose
+        # value is not solved for (it is treated as no answer: the edge is bisected)
+        c, fc = (math.log1p(-1e-5), math.inf) if i == 0 else pts[i - 1]
+        a, fa = pts[i + 1]
+        b, fb = pts[i]
+        _refine(g, a, b, c, fa, fb, fc, xtol, _FTOL)
+    trials = sorted((r for r in cache.values() if _usable(r, opts.margin)),
+                    key=lambda r: r["X_raw"])
+    for r in trials[:_MAX_CERTIFY]:
+        ok = ev.certify(r)
+        if ok["verdict"] == "feasible":
+            return ok, trace
     feasible = [r for r in cache.values() if r["verdict"] == "feasible"]
-    return min(feasible, key=lambda r: r["X"]), trace
+    if feasible:
+        return min(feasible, key=lambda r: r["X"]), trace
+    return min(cache.values(), key=lambda r: r["X"]), trace
 
 
 def _certifies(opts: BoundOptions) -> str:
@@ -229,7 +335,7 @@ def practical_bound(N: int = 5, point: OperatingPoint | None = None,
         taus=cert.taus if cert is not None else (), v_max=v, N=pm.m.N, kp=pm.m.kp,
         ki=pm.m.ki, omega0=pm.omega0, form=opts.form, which_eps=opts.which_eps,
         sectors=opts.sectors, tau0_search=opts.search, t_min=pm.t_min, t_max=pm.t_max,
-        n_solves=len(trace), stick_gap=gap,
+        n_solves=ev.solves, stick_gap=gap,
         delay_robust=bool(delay_robust(pm.m.params, pm.m.kp)), tau0_trace=tuple(trace),
     )
 

@@ -45,6 +45,11 @@ __all__ = ["eps_values", "PracticalVariables", "Certificate", "verify_certificat
 _RESCALE = 3.0  # re-solve when the bound is this factor away from the state unit
 _MAX_RESCALES = 4  # re-solves per tau0
 _LADDER = (30.0, 1.0 / 30.0)  # other state units tried when the solver fails
+#: Phase 2 (:meth:`_Evaluator.certify`): the bound may lose these relative shares of
+#: ``eps`` (tried in turn) for an interior point with the largest common margin.
+_PHASE2_SLACKS = (1e-3, 1e-2, 5e-2)
+#: The largest common margin phase 2 asks for (relative, as ``BoundOptions.margin``).
+_PHASE2_MAX_MARGIN = 1e-2
 
 
 def _eps_weights(m: Theorem1Matrices) -> NDArray[np.float64]:
@@ -210,12 +215,30 @@ class _PracticalLMI:
         self.ix2 = cp.Parameter(pos=True, value=1e-6)  # 1 / x_unit^2
         S1, S2, R1, R2 = self.sv[0], self.sv[1], self.rv[0], self.rv[1]
         self.problem = cp.Problem(cp.Maximize(self.eps), self._constraints(S1, S2, R1, R2))
+        self._phase2 = None  # compiled on first use (one search certifies once or twice)
 
-    def _constraints(self, S1, S2, R1, R2) -> list:
+    def phase2_problem(self):
+        """Maximise the common margin ``t`` of every condition with ``eps >= eps_lo`` (a
+        parameter): an interior point of the phase-1 answer's level (compiled once)."""
+        if self._phase2 is None:
+            import cvxpy as cp
+
+            t = cp.Variable()
+            eps_lo = cp.Parameter()
+            S1, S2, R1, R2 = self.sv[0], self.sv[1], self.rv[0], self.rv[1]
+            cons = self._constraints(S1, S2, R1, R2, mg=t)
+            cons += [self.eps >= eps_lo, t <= _PHASE2_MAX_MARGIN]
+            self._phase2 = (cp.Problem(cp.Maximize(t), cons), t, eps_lo)
+        return self._phase2
+
+    def _constraints(self, S1, S2, R1, R2, mg=None) -> list:
+        """The conditions with strictness margin ``mg`` (``None``: ``opts.margin``; a cvxpy
+        variable: the common margin of phase 2)."""
         import cvxpy as cp
 
         pm, opts, m = self.pm, self.opts, self.pm.m
-        nZ, nb, mg = m.n_Z, pm.n_bar, opts.margin
+        nZ, nb = m.n_Z, pm.n_bar
+        mg = opts.margin if mg is None else mg
         P, Q = self.P, self.Q
         sel = selectors(pm)
         E, Ft, pi3 = sel["E"], sel["F_tilde"], sel["pi3"]
@@ -256,12 +279,21 @@ class _PracticalLMI:
             cons.append(cp.hstack([S1, S2]) >= 0.5 * self.eps)
         return cons
 
-    def solve(self, tau0: float, x_unit: float) -> tuple[str, PracticalVariables | None]:
+    def solve(self, tau0: float, x_unit: float,
+              eps_lo: float | None = None) -> tuple[str, PracticalVariables | None]:
         """Solve at ``tau0`` in the state unit ``x_unit``; the variables come back in the
-        original units with the options' ``V_max``."""
+        original units with the options' ``V_max``.  ``eps_lo`` given: phase 2 (maximise
+        the common margin with the solve's ``eps >= eps_lo``, in the solve's units)."""
         self.tau0.value = float(tau0)
         self.ix.value, self.ix2.value = 1.0 / x_unit, 1.0 / x_unit**2
-        status = solve(self.problem).status
+        if eps_lo is None:
+            problem = self.problem
+        else:
+            problem, t, lo = self.phase2_problem()
+            lo.value = float(eps_lo)
+        status = solve(problem).status
+        if eps_lo is not None and status == "optimal" and not float(t.value) > 0:
+            status = "optimal_no_margin"  # phase 2 found no interior point: inconclusive
         if self.P.value is None:
             return status, None
         v = self.opts.v_max
@@ -279,6 +311,7 @@ class _PracticalLMI:
             lambdas=tuple(None if lam is None else k * np.asarray(lam.value) * back[None, :]
                           for lam in self.lams),
         )
+        self.last_eps = float(self.eps.value) if self.eps.value is not None else math.nan
         return status, cert
 
 
@@ -294,15 +327,22 @@ class _Evaluator:
         self.pm, self.opts = pm, opts
         self.lmi = _PracticalLMI(pm, opts)
         self.x_unit = float(x_unit)
+        self.anchored = False  # a search answer has fixed the state unit
         self.solves = 0
 
-    def __call__(self, tau0: float) -> dict[str, Any]:
-        """Solve at one ``tau0`` and verify; returns verdict, margins, eps, X_bound."""
+    def __call__(self, tau0: float, *, search: bool = False) -> dict[str, Any]:
+        """Solve at one ``tau0`` and verify; returns verdict, margins, eps, X_bound.
+
+        ``search=True`` (a trial of the tau0 search, certified later by :meth:`certify`):
+        no other units are tried when the solver fails, and the unit follows accurate
+        answers only."""
         res = self._once(tau0, self.x_unit)
-        tries = [self.x_unit * f for f in _LADDER]
+        # a search trial tries other units only until one answer has fixed the unit
+        tries = [] if search and self.anchored else [self.x_unit * f for f in _LADDER]
+        good = ("optimal",) if search else ("optimal", "optimal_inaccurate")
         for _ in range(_MAX_RESCALES):
             x = res["X_raw"]
-            usable = res["status"] in ("optimal", "optimal_inaccurate") and 1.0 <= x <= 1e9
+            usable = res["status"] in good and 1.0 <= x <= 1e9
             if usable:
                 if 1.0 / _RESCALE <= x / res["x_unit"] <= _RESCALE:
                     break
@@ -314,13 +354,32 @@ class _Evaluator:
             new = self._once(tau0, nxt)
             if new["verdict"] == "feasible" or res["verdict"] != "feasible":
                 res = new
-        if res["verdict"] == "feasible":
-            self.x_unit = res["x_unit"]
+        if res["verdict"] == "feasible" or (search and res["status"] == "optimal"
+                                            and 1.0 <= res["X_raw"] <= 1e9):
+            self.x_unit, self.anchored = res["x_unit"], True
         return res
 
-    def _once(self, tau0: float, x_unit: float) -> dict[str, Any]:
+    def certify(self, res: dict[str, Any]) -> dict[str, Any]:
+        """Phase 2 at the ``tau0`` and unit of a phase-1 answer ``res``: keep ``eps`` within
+        a small share of the answer's (:data:`_PHASE2_SLACKS`, tried in turn) and maximise
+        the common margin, so that the numpy re-check has room; the result is verified and
+        decided like any solve (``res`` itself when it has no ``eps`` to start from)."""
+        eps = res.get("eps_solve", math.nan)
+        if not (math.isfinite(eps) and eps > 0):
+            return res
+        out = res
+        for slack in _PHASE2_SLACKS:
+            new = self._once(res["tau0"], res["x_unit"], eps_lo=(1.0 - slack) * eps)
+            new["phase"] = 2
+            if new["verdict"] == "feasible":
+                return new
+            if out["verdict"] != "feasible":
+                out = new
+        return out
+
+    def _once(self, tau0: float, x_unit: float, eps_lo: float | None = None) -> dict[str, Any]:
         self.solves += 1
-        status, cert = self.lmi.solve(tau0, x_unit)
+        status, cert = self.lmi.solve(tau0, x_unit, eps_lo)
         opts = self.opts
         if cert is None:
             return {"status": status, "verdict": decide(status, {}, opts.margin),
@@ -337,7 +396,7 @@ class _Evaluator:
         return {"status": status, "verdict": verdict, "margins": margins,
                 "eps_P": eps["eps_P"], "eps_1": eps["eps_1"],
                 "X": raw if verdict == "feasible" else math.inf, "X_raw": raw,
-                "cert": cert, "tau0": tau0, "x_unit": x_unit}
+                "cert": cert, "tau0": tau0, "x_unit": x_unit, "eps_solve": self.lmi.last_eps}
 
 
 def solve_practical(pm: PracticalMatrices, tau0: float,

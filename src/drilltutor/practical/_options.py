@@ -45,7 +45,10 @@ class BoundOptions:
         ``"split"`` or ``"piecewise"`` (see :func:`drilltutor.practical.sector_regions`).
     tau0_search
         ``"paper"``: steps 1-3 of the paper, ``tau0 = 2 mu_max shrink^k`` decreasing until
-        feasible; ``"optimal"``: minimise ``X_bound(tau0)`` over ``(0, 2 mu_max)``.
+        feasible; ``"optimal"``: minimise ``X_bound(tau0)`` over ``(0, 2 mu_max)`` (a
+        downward sweep to the first bracket, a safeguarded bisection / parabolic / golden
+        search on the solver's answer, then a phase-2 solve that maximises the common
+        margin at nearly the optimal ``eps``; see ``drilltutor.practical._bound``).
     tau0
         A fixed ``tau0 > 0`` (no search) or ``None``.
     v_max
@@ -56,7 +59,9 @@ class BoundOptions:
     shrink, max_steps
         The paper's search: factor per step and the bound on the number of steps.
     n_grid
-        Points of the coarse grid of the optimal search.
+        Points of the optimal search's downward sweep near ``2 mu_max`` (fractions
+        ``1 - geomspace(5e-3, 0.5, n_grid)``), continued by a geometric descent until
+        the minimum is bracketed.
     breakpoints
         Speeds [rad/s] of the ``"piecewise"`` sector set (``None``: the default set).
     t_min, t_max

@@ -24,7 +24,6 @@ from ..lmi import (
     gains,
     gamma_mu,
     he,
-    max_eig,
     min_eig,
     order,
     rate,
@@ -211,9 +210,20 @@ class Theorem1LMI:
         N = order(N)
         check_size(f"Theorem 1 LMI (N = {N})", 2 * (N + 1) + 4, 1, limits)  # before building
         self.m = build_matrices(params, kp, ki, N)
+        self.params = self.m.params
+        self._family = None  # the Clarabel-direct data at the current gains (lazy)
+        self.problem = None  # the cvxpy problem (built only by the cvxpy backend)
+        if self.backend == "cvxpy":
+            self._build_cvxpy()
+        self._set_gains(kp, ki)
+
+    #: ``"clarabel"``: conic data built once per gains and solved by Clarabel directly
+    #: (:mod:`._direct`); ``"cvxpy"``: the compiled cvxpy problem (the reference path).
+    backend = "clarabel"
+
+    def _build_cvxpy(self) -> None:
         import cvxpy as cp  # heavy import kept local (and after the size check)
 
-        self.params = self.m.params
         m = self.m
         nZ, nxi = m.n_Z, m.n_xi
         self._basis = _gain_basis(m)
@@ -244,7 +254,6 @@ class Theorem1LMI:
             cp.trace(pps) + cp.sum(self.s) + cp.sum(self.r) + cp.trace(self.Q) == 1,
         ]
         self.problem = cp.Problem(cp.Maximize(self.t), cons)
-        self._set_gains(kp, ki)
 
     def _theta_expression(self):
         """``Theta'_{N,mu}`` with ``g_i = u_i + kappa e_i + a v_i`` expanded in the
@@ -277,13 +286,15 @@ class Theorem1LMI:
         kp, ki = gains(kp, ki, need_equilibrium=True)
         if (kp, ki) != (self.m.kp, self.m.ki):
             self.m = build_matrices(self.params, kp, ki, self.m.N)
+            self._family = None
         c = self.m.c
         tau = _scale(c, ki)
         kappa, a = c * ki * tau, c * (self.params.g + kp)
         vals = {"kappa": kappa, "a": a, "rho": 1.0 / tau, "kappa2": kappa**2, "a2": a**2,
                 "kappa_a": kappa * a}
-        for k, v in vals.items():
-            self._gp[k].value = v
+        if self.problem is not None:
+            for k, v in vals.items():
+                self._gp[k].value = v
         scale = np.ones(self.m.n_xi)
         scale[1] = tau
         self._T = np.diag(scale)
@@ -308,12 +319,37 @@ class Theorem1LMI:
         """Margins recomputed with numpy eigenvalues for given matrices (``P`` in the
         original coordinates; ``theta`` and ``P_plus_S`` measured after the congruence of
         the class docstring: same signs)."""
+        return self._recheck_eigs(P, S, R, Q, mu)[0]
+
+    def _recheck_eigs(self, P, S, R, Q, mu: float):
+        """:meth:`recheck` and the eigenvalues of :meth:`eigenvalues` from one assembly."""
         Q = sym(np.asarray(Q, dtype=float))
         th, pps, g0, g1 = self._scaled(P, S, R, Q, mu)
-        return {
-            "theta": max_eig(th), "P_plus_S": min_eig(pps), "gamma0": min_eig(g0),
+        if np.all(np.isfinite(th)) and np.all(np.isfinite(pps)):
+            th_e, pps_e = np.linalg.eigvalsh(th), np.linalg.eigvalsh(pps)
+        else:  # no verdict rests on a non-finite matrix
+            th_e, pps_e = np.full(len(th), np.nan), np.full(len(pps), np.nan)
+        margins = {
+            "theta": float(th_e[-1]), "P_plus_S": float(pps_e[0]), "gamma0": min_eig(g0),
             "gamma1": min_eig(g1), "S": float(min(S)), "R": float(min(R)), "Q": min_eig(Q),
         }
+        return margins, th_e, pps_e
+
+    def _solve(self, mu: float):
+        """One solve by the backend: ``(SolveInfo, (P' scaled, S, R, Q, t) or None)``."""
+        if self.backend != "cvxpy":
+            if self._family is None:
+                from ._direct import build_family
+
+                self._family = build_family(self.m, np.diag(self._T), self.form)
+            return self._family.solve(mu)
+        self.mu.value = mu
+        info = solve(self.problem)
+        if info.status != "optimal" or self.t.value is None or self.P.value is None:
+            return info, None
+        return info, (np.array(self.P.value), (float(self.s.value[0]), float(self.s.value[1])),
+                      (float(self.r.value[0]), float(self.r.value[1])),
+                      np.array(self.Q.value), float(self.t.value))
 
     def solve(self, mu: float = 0.0, *, kp: float | None = None,
               ki: float | None = None) -> StabilityCertificate:
@@ -333,25 +369,20 @@ class Theorem1LMI:
         mu = rate("mu", mu)
         if kp is not None or ki is not None:
             self._set_gains(self.m.kp if kp is None else kp, self.m.ki if ki is None else ki)
-        self.mu.value = mu
         m, tol = self.m, self.margin_tol
-        info = solve(self.problem)
-        t = self.t.value
+        info, sol = self._solve(mu)
         common = dict(
             certifies=_certifies(m.N, mu, self.form), status=info.status,
             solve_time=info.solve_time, N=m.N, kp=m.kp, ki=m.ki, mu=mu, form=self.form,
             margin_tol=tol, delay_robust=bool(delay_robust(self.params, m.kp)),
         )
-        if info.status != "optimal" or t is None or self.P.value is None:
+        if info.status != "optimal" or sol is None:
             return StabilityCertificate(verdict=decide(info.status, {}, tol), margins={},
                                         variables=None, **common)
-        t = float(t)
+        P_scaled, S, R, Q, t = sol
         Tz_inv = np.diag(1.0 / np.diag(self._T)[: m.n_Z])
-        P = Tz_inv @ sym(np.array(self.P.value)) @ Tz_inv  # back to the original coordinates
-        Q = np.array(self.Q.value)
-        S = (float(self.s.value[0]), float(self.s.value[1]))
-        R = (float(self.r.value[0]), float(self.r.value[1]))
-        margins = self.recheck(P, S, R, Q, mu)
+        P = Tz_inv @ sym(P_scaled) @ Tz_inv  # back to the original coordinates
+        margins, th_e, pps_e = self._recheck_eigs(P, S, R, Q, mu)
         slacks = {k: v for k, v in margins.items() if k not in ("theta", "R")}
         slacks["theta"] = -margins["theta"]
         # R >= 0 is not strict (R = 0 is admissible): allow solver rounding only
@@ -361,8 +392,7 @@ class Theorem1LMI:
             verdict = "inconclusive"  # the margin t is below the asked strictness
         return StabilityCertificate(
             verdict=verdict, margins=margins, variables=LyapunovValues(P, *S, *R, Q=Q),
-            t=t, theta_eigs=self.eigenvalues(P, S, R, Q, mu)[0],
-            P_plus_S_eigs=self.eigenvalues(P, S, R, Q, mu)[1], **common,
+            t=t, theta_eigs=th_e, P_plus_S_eigs=pps_e, **common,
         )
 
 
