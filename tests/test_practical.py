@@ -533,3 +533,62 @@ def test_huge_order_refused_with_the_estimate():
 
     with pytest.raises(ResourceLimitError, match="memory"):
         practical_bound(1000, None, PAPER)
+
+
+def test_optimal_search_at_N0_certifies_with_room():
+    """Issue 20 item 8: at N = 0 the optimal search certifies a bound at least as tight as
+    the solve at tau0 = 0.00171 (optimal there, with a margin just above the threshold),
+    through a phase-2 solve whose re-checked margins clear the threshold many times."""
+    best = practical_bound(0, POINT, STICK_VALID)
+    fixed = practical_bound(0, POINT, STICK_VALID.replace(tau0=0.00171))
+    assert best.verdict == "feasible"
+    assert best.X_bound <= fixed.X_bound * (1 + 1e-6)
+    assert min(best.margins.values()) >= 5 * STICK_VALID.margin
+    # n_solves counts every LMI solve (trials, unit changes, phase 2): at least the trace
+    assert best.n_solves >= len(best.tau0_trace) >= 5
+
+
+def test_phase2_keeps_the_bound_and_widens_the_margin(pm3):
+    """Phase 2 loses at most its slack on eps (X by ~slack / 2) and re-verifies with numpy."""
+    from drilltutor.practical._lmi import _PHASE2_SLACKS, _Evaluator
+
+    ev = _Evaluator(pm3, STICK_VALID)
+    first = ev(0.012, search=True)
+    second = ev.certify(first)
+    assert second["verdict"] == "feasible" and second.get("phase") == 2
+    assert second["X"] <= first["X_raw"] * (1 + _PHASE2_SLACKS[-1])
+    assert second["X"] >= first["X_raw"] * (1 - 1e-6)  # the level cannot improve
+    assert min(second["margins"].values()) > min(first["margins"].values())
+
+
+def test_phase2_never_certifies_a_failed_recheck(pm3, monkeypatch):
+    """A phase-2 answer whose matrices fail the numpy re-check is not feasible."""
+    from drilltutor.practical import _lmi
+
+    real = _lmi.verify_certificate
+
+    def broken(*a, **k):
+        out = dict(real(*a, **k))
+        out["Xi"] = -1.0  # as if the returned matrices violated the main LMI
+        return out
+
+    monkeypatch.setattr(_lmi, "verify_certificate", broken)
+    ev = _lmi._Evaluator(pm3, STICK_VALID)
+    first = ev(0.012, search=True)
+    assert first["status"] == "optimal" and first["verdict"] != "feasible"
+    second = ev.certify(first)
+    assert second.get("phase") == 2 and second["verdict"] != "feasible"
+    assert ev.solves == 1 + len(_lmi._PHASE2_SLACKS)  # every slack tried, none accepted
+
+
+def test_optimal_search_same_bound_as_a_dense_scan():
+    """The search's bound is within its tolerance of the best of a dense scan (N = 3)."""
+    from drilltutor.parameters import mu_max
+
+    opts = STICK_VALID
+    best = practical_bound(3, POINT, opts)
+    tmax = 2 * mu_max(normalize(), KP)
+    scan = [practical_bound(3, POINT, opts.replace(tau0=f * tmax)).X_bound
+            for f in (0.9, 0.94, 0.96, 0.97, 0.975, 0.98, 0.985)]
+    assert best.verdict == "feasible"
+    assert best.X_bound <= min(scan) * (1 + 3e-3)

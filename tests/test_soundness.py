@@ -165,10 +165,43 @@ def nan_solver(monkeypatch):
     monkeypatch.setattr(cp.Problem, "solve", solve)
 
 
-def test_nan_answer_of_theorem1_is_inconclusive(nan_solver):
+@pytest.fixture
+def nan_clarabel(monkeypatch):
+    """Clarabel called directly (Theorem 1's default backend) answers "Solved" with one NaN
+    entry in its primal solution."""
+    import types
+
+    import clarabel
+
+    real = clarabel.DefaultSolver
+
+    class NanSolver:
+        def __init__(self, *a):
+            self.inner = real(*a)
+
+        def solve(self):
+            sol = self.inner.solve()
+            x = np.array(sol.x, dtype=float)
+            x[0] = np.nan
+            return types.SimpleNamespace(status=sol.status, x=x, solve_time=sol.solve_time)
+
+    monkeypatch.setattr(clarabel, "DefaultSolver", NanSolver)
+
+
+def test_nan_answer_of_theorem1_is_inconclusive(nan_clarabel):
     from drilltutor.theorem1 import stability
 
     c = stability(2, 1e-3, 10.0)
+    assert c.verdict == "inconclusive" and c.status == "optimal_nonfinite"
+
+
+def test_nan_answer_of_theorem1_cvxpy_backend_is_inconclusive(nan_solver):
+    from drilltutor.theorem1 import Theorem1LMI
+
+    class Cvx(Theorem1LMI):
+        backend = "cvxpy"
+
+    c = Cvx(None, 1e-3, 10.0, 2).solve(0.0)
     assert c.verdict == "inconclusive" and c.status == "optimal_nonfinite"
 
 

@@ -130,8 +130,8 @@ _ANCHOR = 1e-2
 _FLOOR = 1e-3
 #: Tolerance of the optimal search on ``ln tau0`` (0.5 %).
 _XTOL = 5e-3
-#: Tolerance of the optimal search on ``ln X_bound`` (0.1 %).
-_FTOL = 1e-3
+#: Tolerance of the optimal search on ``ln X_bound`` (0.2 %).
+_FTOL = 2e-3
 #: Refinement steps of the optimal search at most (the loop terminates).
 _MAX_REFINE = 24
 #: Phase-2 certifications tried at most (best trial first).
@@ -164,10 +164,10 @@ def _refine(g, a: float, b: float, c: float, fa: float, fb: float, fc: float,
 
     The side next to an infeasible end is bisected first (it locates the feasibility
     edge, next to which the optimum usually sits); then a parabola through three finite
-    values when its vertex falls well inside and the last parabolic step shrank the
-    bracket, a golden step otherwise.  Stops when the bracket is narrower than ``xtol`` or
-    its finite ends are within ``ftol`` of ``fb`` (``ln X``: a relative tolerance on the
-    bound), after :data:`_MAX_REFINE` steps at most."""
+    values when its vertex falls well inside, the last parabolic step shrank the bracket
+    and both ends rise alike (not a cliff), a golden step otherwise.  Stops when the
+    bracket is narrower than ``xtol`` or its finite ends are within ``ftol`` of ``fb``
+    (``ln X``: a relative tolerance on the bound), after :data:`_MAX_REFINE` steps at most."""
     gold = 0.381966
     last_width = math.inf
     for _ in range(_MAX_REFINE):
@@ -183,7 +183,9 @@ def _refine(g, a: float, b: float, c: float, fa: float, fb: float, fc: float,
             if ends and max(ends) <= ftol:
                 return
             x = math.nan
-            if all(math.isfinite(v) for v in (fa, fb, fc)) and width < 0.75 * last_width:
+            rises = sorted((fa - fb, fc - fb))
+            if all(math.isfinite(v) for v in (fa, fb, fc)) and width < 0.75 * last_width \
+                    and rises[1] <= 4.0 * rises[0]:  # a parabola, not a cliff
                 num = (b - a) ** 2 * (fb - fc) - (b - c) ** 2 * (fb - fa)
                 den = (b - a) * (fb - fc) - (b - c) * (fb - fa)
                 if den != 0:
@@ -232,7 +234,12 @@ def _search_optimal(ev: _Evaluator, tau_max: float, opts: BoundOptions, xtol: fl
         r = run(tau_max * math.exp(u))
         return math.log(r["X_raw"]) if _usable(r, opts.margin) else math.inf
 
-    g(math.log(_ANCHOR))  # fixes the state unit (other units tried until one answers)
+    anchor = ev(tau_max * _ANCHOR, search=True, follow=False)  # other units until one answers
+    cache[tau_max * _ANCHOR] = anchor
+    trace.append((tau_max * _ANCHOR, anchor["X"]))
+    if _usable(anchor, opts.margin):
+        # the bound falls like tau0^(-1/2) away from the edge: the unit of the sweep's top
+        ev.x_unit = max(anchor["X_raw"] * math.sqrt(_ANCHOR), 1.0)
     pts: list[tuple[float, float]] = []  # (u, g), descending u
     for t in _sweep(tau_max, opts.n_grid):
         u = math.log(t / tau_max)

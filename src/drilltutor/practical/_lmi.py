@@ -330,12 +330,14 @@ class _Evaluator:
         self.anchored = False  # a search answer has fixed the state unit
         self.solves = 0
 
-    def __call__(self, tau0: float, *, search: bool = False) -> dict[str, Any]:
+    def __call__(self, tau0: float, *, search: bool = False,
+                 follow: bool = True) -> dict[str, Any]:
         """Solve at one ``tau0`` and verify; returns verdict, margins, eps, X_bound.
 
         ``search=True`` (a trial of the tau0 search, certified later by :meth:`certify`):
         no other units are tried when the solver fails, and the unit follows accurate
-        answers only."""
+        answers only; ``follow=False``: an accurate answer is kept in the unit it came
+        in (the search's anchor)."""
         res = self._once(tau0, self.x_unit)
         # a search trial tries other units only until one answer has fixed the unit
         tries = [] if search and self.anchored else [self.x_unit * f for f in _LADDER]
@@ -344,7 +346,7 @@ class _Evaluator:
             x = res["X_raw"]
             usable = res["status"] in good and 1.0 <= x <= 1e9
             if usable:
-                if 1.0 / _RESCALE <= x / res["x_unit"] <= _RESCALE:
+                if not follow or 1.0 / _RESCALE <= x / res["x_unit"] <= _RESCALE:
                     break
                 nxt = x  # follow the solution
             elif res["verdict"] == "infeasible" or not tries:
