@@ -10,7 +10,14 @@ import numpy as np
 import pytest
 
 from drilltutor import DrilltutorError, inline
-from drilltutor.explorer import Choice, Explorer, Slider, plot_layout
+from drilltutor.explorer import (
+    STATIC_GRID_ENV,
+    Choice,
+    Explorer,
+    Slider,
+    plot_layout,
+    static_grid_wanted,
+)
 
 CALLS: list[dict] = []
 
@@ -66,7 +73,8 @@ def test_respond_clips_caches_and_cleans():
     assert again.cached and len(CALLS) == 1
 
 
-def test_static_rendering_is_the_grid_and_seeds_the_cache():
+def test_static_rendering_is_the_grid_and_seeds_the_cache(monkeypatch):
+    monkeypatch.setenv(STATIC_GRID_ENV, "1")  # as tools/execute.py runs the book's kernels
     ex = _explorer()
     CALLS.clear()
     kf = ex.static()
@@ -79,7 +87,57 @@ def test_static_rendering_is_the_grid_and_seeds_the_cache():
     bundle = ex._repr_mimebundle_()
     assert {"text/html", "application/vnd.plotly.v1+json"} <= set(bundle)
     assert "application/vnd.jupyter.widget-view+json" not in bundle  # no kernel here
+    assert bundle["text/html"] == html  # the grid, stored
     json.dumps(bundle["application/vnd.plotly.v1+json"], allow_nan=False)
+
+
+def test_a_kernel_run_computes_the_default_only_then_on_demand(monkeypatch):
+    monkeypatch.delenv(STATIC_GRID_ENV, raising=False)  # Jupyter, nbval, the JupyterLab test
+    assert not static_grid_wanted()
+    ex = _explorer()
+    CALLS.clear()
+    bundle = ex._repr_mimebundle_()
+    assert CALLS == [{"a": 1.0, "kind": "sin"}]  # the default state, nothing else
+    assert "dt-kernelfree" not in bundle["text/html"] and "explorer over a, kind" \
+        in bundle["text/html"].lower()
+    assert bundle["application/vnd.plotly.v1+json"]["layout"]["title"]["text"] == "a = 1"
+    assert not ex.respond(a=2.0, kind="cos").cached and len(CALLS) == 2  # on demand
+    assert ex.respond(a=2.0, kind="cos").cached and len(CALLS) == 2      # then cached
+    monkeypatch.setenv(STATIC_GRID_ENV, "0")
+    assert not static_grid_wanted()  # only "1" switches it on
+
+
+def test_tools_execute_stores_the_grid(tmp_path):
+    """The storing run (tools/execute.py) switches the grid on in the kernel it starts."""
+    import importlib.util
+    from pathlib import Path
+
+    import nbformat
+
+    root = Path(__file__).resolve().parents[1]
+    spec = importlib.util.spec_from_file_location("dt_execute", root / "tools" / "execute.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    assert mod.kernel_env()[STATIC_GRID_ENV] == "1"
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(
+        "import os\n"
+        "from drilltutor.explorer import Choice, Explorer, Slider, plot_layout\n"
+        "calls = []\n"
+        "def f(a, kind):\n"
+        "    calls.append(a)\n"
+        "    return {'data': [{'x': [0, 1], 'y': [0, a]}], 'title': str(a)}\n"
+        "ex = Explorer([Slider('a', 'a', 0.1, 5.0, (0.5, 1.0, 2.0), 1.0),\n"
+        "               Choice('kind', 'kind', ('sin', 'cos'))], f, [{'type': 'scatter'}],\n"
+        "              plot_layout('x', 'y'))\n"
+        "ex"), nbformat.v4.new_code_cell("len(calls)")]
+    path = tmp_path / "t.ipynb"
+    nbformat.write(nb, path)
+    mod.execute(path, timeout=120)
+    out = nbformat.read(path, as_version=4)
+    html = out.cells[0].outputs[0]["data"]["text/html"]
+    assert "dt-kernelfree" in html  # the kernel-free figure with its grid
+    assert out.cells[1].outputs[0]["data"]["text/plain"] == "6"  # every grid state, once
 
 
 def test_live_view_drops_superseded_requests():

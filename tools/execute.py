@@ -8,12 +8,16 @@ widget state stored), and in addition: every captioned figure gets its Markdown 
 JupyterLab (:func:`sync_figure_twins`); every Markdown cell's ``{eval}`expr``` inline
 expressions are evaluated in the kernel at that cell's place in the run -- what JupyterLab
 with jupyterlab-myst does when it runs a Markdown cell -- and stored in the cell's
-``metadata.user_expressions`` (see ``drilltutor.inline``).
+``metadata.user_expressions`` (see ``drilltutor.inline``).  Its kernel runs with
+``DRILLTUTOR_STATIC_GRID=1`` (``drilltutor.explorer.STATIC_GRID_ENV``): the one run whose
+explorers compute their whole precomputed grid, which the static book shows kernel-free (any
+other run -- Jupyter, nbval -- computes an explorer's states on demand).
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import sys
 import time
@@ -23,6 +27,7 @@ import nbformat
 from nbclient import NotebookClient
 from nbclient.util import ensure_async
 
+from drilltutor.explorer import STATIC_GRID_ENV
 from drilltutor.inline import expressions
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -137,13 +142,19 @@ def sync_table_twins(nb) -> None:
     nb.cells = out
 
 
+def kernel_env() -> dict[str, str]:
+    """The environment of the storing kernel: this one, with the static grid switched on."""
+    return {**os.environ, STATIC_GRID_ENV: "1"}
+
+
 def execute(path: Path, timeout: int = 1800) -> float:
     nb = nbformat.read(path, as_version=4)
     sync_figure_twins(nb)
     nb.metadata["kernelspec"] = KERNELSPEC
     t0 = time.perf_counter()
     InlineClient(nb, path, timeout=timeout, kernel_name="python3",
-                 resources={"metadata": {"path": str(path.parent)}}).execute()
+                 resources={"metadata": {"path": str(path.parent)}}).execute(
+                     env=kernel_env())
     strip_live_views(nb)
     sync_table_twins(nb)
     nbformat.write(nb, path)

@@ -21,11 +21,19 @@ The displayed object's MIME bundle holds both renderings: the widget view (prefe
 Jupyter), the default state as a Plotly figure (drawn by JupyterLab's own Plotly renderer,
 offline, when the widget cannot be restored), and the kernel-free HTML (the book's Sphinx
 configuration prefers it, so the static page never shows a control that does nothing).
+
+**When the grid is computed.**  Only the run that stores the static book needs the whole grid:
+``tools/execute.py`` starts its kernel with the environment variable :data:`STATIC_GRID_ENV`
+(``DRILLTUTOR_STATIC_GRID=1``), read in one place (:func:`static_grid_wanted`).  Any other run
+(a reader's kernel in Jupyter, nbval, the JupyterLab test) computes the default state only
+when the explorer is displayed; every other state is computed when a control reaches it, and
+cached.  Its ``text/html`` is then a one-line note instead of the kernel-free figure.
 """
 
 from __future__ import annotations
 
 import itertools
+import os
 import threading
 import time
 from collections import OrderedDict
@@ -38,12 +46,30 @@ import numpy as np
 from .errors import DrilltutorError, ParameterError, ParameterTypeError
 from .plots.kernelfree import Control, KernelFreeFigure, compact
 
-__all__ = ["Slider", "Choice", "Explorer", "Response", "plot_layout", "STATUS_CLASS"]
+__all__ = ["Slider", "Choice", "Explorer", "Response", "plot_layout", "STATUS_CLASS",
+           "STATIC_GRID_ENV", "static_grid_wanted"]
+
+#: The one switch of the static grid: ``tools/execute.py`` sets it to ``"1"`` in the kernel it
+#: starts to store the book's notebooks; unset (every other run), an explorer computes its
+#: default state only and the rest on demand.
+STATIC_GRID_ENV = "DRILLTUTOR_STATIC_GRID"
+
+
+def static_grid_wanted() -> bool:
+    """Whether a displayed explorer computes its whole static grid (see the module doc).
+
+    Returns
+    -------
+    bool
+        True when the environment variable :data:`STATIC_GRID_ENV` is ``"1"``.
+    """
+    return os.environ.get(STATIC_GRID_ENV, "") == "1"
 
 #: CSS classes of the live explorer (the JupyterLab browser test looks for them).
 BOX_CLASS = "dt-explorer"
 CONTROL_CLASS = "dt-explorer-control"
 STATUS_CLASS = "dt-explorer-status"
+OFFLINE_CLASS = "dt-explorer-note"  # the text/html of a kernel run (no static grid)
 _FONT = {"size": 16}  # the body text size of the book: read at 1280 and 390 px alike
 _LEGEND_BELOW = {"orientation": "h", "x": 0.0, "xanchor": "left", "y": -0.3, "yanchor": "top"}
 
@@ -401,9 +427,14 @@ class Explorer:
         return _LiveView(self).box
 
     def _repr_mimebundle_(self, include: Any = None, exclude: Any = None) -> dict[str, Any]:
-        static = self.static()
+        if static_grid_wanted():
+            html = self.static()._repr_html_()
+        else:  # a kernel run: the grid is computed on demand, not for a page nobody builds
+            html = (f"<p class='{OFFLINE_CLASS}'>An explorer over "
+                    f"{', '.join(c.name for c in self.controls)}: it runs live with a kernel; "
+                    "the static book stores its precomputed states.</p>")
         bundle: dict[str, Any] = {
-            "text/html": static._repr_html_(),
+            "text/html": html,
             "text/plain": repr(self),
             "application/vnd.plotly.v1+json": self.plotly_figure(),
         }
