@@ -6,7 +6,6 @@
 * plotly.js (vendored by tools/vendor.sh) is added only to the pages that hold a kernel-free
   figure (:mod:`drilltutor.plots.kernelfree`).
 * ``widgets-assets-path.js`` makes the widgets manager load its fonts from the book, not a CDN.
-* ``drilltutor-live.js`` disables the live-only ipywidgets controls in the static book.
 * Every figure gets its phone rendering: a PNG output whose metadata carries
   ``drilltutor-phone`` (:mod:`drilltutor.plots._phone`) gains a second image node next to
   the desktop one, and ``drilltutor.css`` shows one of the two by the width of the screen.
@@ -201,7 +200,6 @@ def setup(app):
     app.connect("source-read", _inline_numbers)
     app.add_js_file("widgets-assets-path.js", priority=200)
     app.add_js_file("mathjax-hub-shim.js", defer="defer", priority=510)
-    app.add_js_file("drilltutor-live.js", defer="defer", priority=520)
     app.add_css_file("drilltutor.css")
     app.add_directive("drilltutor-table", ParameterTable)
     # before Sphinx's image collector (priority 500), which then copies the phone images too
