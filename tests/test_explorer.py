@@ -142,7 +142,6 @@ def test_tools_execute_stores_the_grid(tmp_path):
 
 def test_live_view_drops_superseded_requests():
     pytest.importorskip("ipywidgets")
-    pytest.importorskip("plotly")
     from drilltutor.explorer import _LiveView
 
     gate = threading.Event()
@@ -166,7 +165,10 @@ def test_live_view_drops_superseded_requests():
     assert seen[1] == 1.5 and seen[-1] == pytest.approx(4.5)
     assert len(seen) <= 3  # the default, the first move, the last one: the middle ones dropped
     assert view.answers == 1 and "#1" in view.status.value
-    assert view.fig.layout.title.text == "a = 4.5"
+    assert view.figure["layout"]["title"]["text"] == "a = 4.5"
+    (shown,) = view.out.outputs  # the one figure the Output shows, as Plotly's MIME bundle
+    assert shown["data"]["application/vnd.plotly.v1+json"] == view.figure
+    json.dumps(shown, allow_nan=False)
 
 
 def test_inline_expressions_and_check(tmp_path):
@@ -186,3 +188,23 @@ def test_inline_expressions_and_check(tmp_path):
     nb.write_text(json.dumps({"cells": [cell]}))
     with pytest.raises(inline.StaleNumbersError, match="not stored"):
         inline.check(nb, {"x": 1.5, "n": 3})
+
+
+def test_shared_styles_and_log_axes():
+    import plotly.graph_objects as go
+
+    from drilltutor.explorer import TRACE_STYLES, line_trace, log_axis
+    from drilltutor.explorers import available
+
+    t = line_trace("bit", "bit", width=1.5, xaxis="x2")
+    assert t["line"] == {**TRACE_STYLES["bit"], "width": 1.5} and t["xaxis"] == "x2"
+    assert line_trace("b", "bit")["line"] is not TRACE_STYLES["bit"]  # a copy, never shared
+    with pytest.raises(DrilltutorError):
+        line_trace("b", "nope")
+    go.Layout(xaxis=log_axis("ω"))  # Plotly accepts it
+    for name, factory in available().items():  # every log axis: no small minor labels
+        layout = factory().layout
+        for key, ax in layout.items():
+            if key.startswith(("xaxis", "yaxis")) and ax.get("type") == "log":
+                assert ax.get("dtick") == 1 or ax.get("tickvals"), (name, key)
+                assert ax.get("tickfont", layout["font"])["size"] >= 16, (name, key)

@@ -31,7 +31,7 @@ def test_default_frame_matches_the_library(ex):
     assert mm == pytest.approx(mu_max(p, 1e-3), rel=1e-3)
     assert exact == pytest.approx(sp.true_decay_rate(p, 1e-3, 10.0), rel=1e-3)
     width = LIVE_TOL * min(mm, exact)
-    direct = t1.decay_rate(3, 1e-3, 10.0, tol=width, params=p)
+    direct = t1.decay_rate(3, 1e-3, 10.0, tol=width, cap=min(mm, exact), params=p)
     assert direct.certified
     # the same library search, the same certified rate (to the search's tolerance)
     assert cert == pytest.approx(direct.mu, abs=width)

@@ -5,7 +5,9 @@ function that calls the library, and a Plotly figure (base traces and a layout) 
 renders
 
 * **with a kernel** (Jupyter): ipywidgets controls over the controls' *whole* range that call
-  ``compute`` live and redraw a Plotly ``FigureWidget``.  The work runs on one background
+  ``compute`` live and redraw a Plotly figure inside an ipywidgets ``Output`` (drawn by
+  JupyterLab's own, offline, Plotly renderer; Plotly's ``FigureWidget`` draws empty axes with
+  plotly 7.2 and anywidget 0.11 in JupyterLab 4, even on its own).  The work runs on one background
   thread per explorer; a control moved while an answer is being computed only replaces the
   *pending* request, so a drag never queues a backlog (superseded requests are dropped), the
   status line says ``computing…`` while it works, and answers already computed (the whole
@@ -47,7 +49,8 @@ from .errors import DrilltutorError, ParameterError, ParameterTypeError
 from .plots.kernelfree import Control, KernelFreeFigure, compact
 
 __all__ = ["Slider", "Choice", "Explorer", "Response", "plot_layout", "STATUS_CLASS",
-           "STATIC_GRID_ENV", "static_grid_wanted"]
+           "STATIC_GRID_ENV", "static_grid_wanted", "TRACE_STYLES", "line_trace",
+           "log_axis"]
 
 #: The one switch of the static grid: ``tools/execute.py`` sets it to ``"1"`` in the kernel it
 #: starts to store the book's notebooks; unset (every other run), an explorer computes its
@@ -98,6 +101,70 @@ def plot_layout(xtitle: str, ytitle: str, **extra: Any) -> dict[str, Any]:
     }
     base.update(**extra)
     return base
+
+
+def log_axis(title: str, **extra: Any) -> dict[str, Any]:
+    """A logarithmic Plotly axis labelled at powers of ten only, in the body text size.
+
+    Plotly labels the minor ticks of a log axis (2, 5 between decades) in a smaller font than
+    the body text; one label per decade keeps every label readable on a phone.
+
+    Parameters
+    ----------
+    title : str
+        Axis title (HTML allowed).
+    **extra
+        Axis entries that replace the defaults (``range``, ``anchor``...).
+
+    Returns
+    -------
+    dict
+        A Plotly axis.
+    """
+    axis: dict[str, Any] = {"title": {"text": title}, "type": "log", "dtick": 1,
+                            "tickfont": dict(_FONT),
+                            "minor": {"ticks": "outside", "ticklen": 4, "showgrid": False}}
+    axis.update(**extra)
+    return axis
+
+
+#: The line styles the explorers share (one look for the same quantity in every chapter).
+TRACE_STYLES: dict[str, dict[str, Any]] = {
+    "bit": {"color": "#d62728", "width": 2},          # the bit speed
+    "table": {"color": "#1f77b4", "width": 1.5},      # the table speed, a trajectory
+    "set point": {"color": "black", "dash": "dot"},   # the desired speed, a reference level
+    "stuck": {"color": "#555", "width": 6},           # the stuck phases of the bit
+}
+
+
+def line_trace(name: str, style: str, *, width: float | None = None,
+               **extra: Any) -> dict[str, Any]:
+    """A Plotly line trace in one of the shared :data:`TRACE_STYLES`.
+
+    Parameters
+    ----------
+    name : str
+        Legend entry (HTML such as ``Ω<sub>0</sub>`` is allowed).
+    style : str
+        A key of :data:`TRACE_STYLES`.
+    width : float or None
+        Line width replacing the style's.
+    **extra
+        Further trace entries (``xaxis="x2"``).
+
+    Returns
+    -------
+    dict
+        ``{"type": "scatter", "mode": "lines", "name": ..., "line": {...}, ...}``.
+    """
+    if style not in TRACE_STYLES:
+        raise ParameterError(f"style must be one of {sorted(TRACE_STYLES)}, got {style!r}")
+    line = dict(TRACE_STYLES[style])
+    if width is not None:
+        line["width"] = _finite("width", width)
+    trace: dict[str, Any] = {"type": "scatter", "mode": "lines", "name": name, "line": line}
+    trace.update(**extra)
+    return trace
 
 
 def _finite(name: str, v: Any) -> float:
@@ -408,9 +475,20 @@ class Explorer:
             tuple(c.kernel_free() for c in self.controls), frames, self.caption, self.alt)
         return self._static
 
-    def plotly_figure(self) -> dict[str, Any]:
-        """The default state as a Plotly figure dictionary (``data`` and ``layout``)."""
-        frame = self.respond().frame
+    def plotly_figure(self, frame: Mapping[str, Any] | None = None) -> dict[str, Any]:
+        """A state as a Plotly figure dictionary (``data`` and ``layout``).
+
+        Parameters
+        ----------
+        frame : dict or None
+            A frame of :meth:`respond` (``None``: the default state's).
+
+        Returns
+        -------
+        dict
+            ``{"data": [...], "layout": {...}}``: the base traces filled by the frame.
+        """
+        frame = self.respond().frame if frame is None else frame
         data = []
         for k, t in enumerate(self.traces):
             d = dict(t)
@@ -423,7 +501,7 @@ class Explorer:
 
     # ------------------------------------------------------------------ live
     def live(self) -> Any:
-        """The live rendering: an ipywidgets box of controls, a FigureWidget and a status."""
+        """The live rendering: an ipywidgets box of controls, the figure and a status."""
         return _LiveView(self).box
 
     def _repr_mimebundle_(self, include: Any = None, exclude: Any = None) -> dict[str, Any]:
@@ -466,7 +544,6 @@ class _LiveView:
 
     def __init__(self, explorer: Explorer) -> None:
         import ipywidgets as w
-        import plotly.graph_objects as go
 
         self.ex = explorer
         self.inputs = {c.name: c.widget() for c in explorer.controls}
@@ -476,12 +553,14 @@ class _LiveView:
             row = w.HBox([label, self.inputs[c.name]], layout=w.Layout(width="100%"))
             row.add_class(CONTROL_CLASS)
             rows.append(row)
-        self.fig = go.FigureWidget(explorer.plotly_figure())
         first = explorer.respond()
+        self.out = w.Output(layout=w.Layout(width="100%"))
+        self.figure: dict[str, Any] = {}
+        self._show(first.frame)
         self.summary = w.HTML(first.frame["summary"])
         self.status = w.HTML("ready: move a control (the library answers live)")
         self.status.add_class(STATUS_CLASS)
-        self.box = w.VBox([*rows, self.fig, self.summary, self.status])
+        self.box = w.VBox([*rows, self.out, self.summary, self.status])
         self.box.add_class(BOX_CLASS)
         self.answers = 0
         self._cond = threading.Condition()
@@ -518,13 +597,17 @@ class _LiveView:
                 continue
             self._draw(r)
 
+    def _show(self, frame: Mapping[str, Any]) -> None:
+        """Draw a frame: the Output's one display is replaced (a widget state change, safe
+        from the worker thread; JupyterLab's Plotly renderer draws it)."""
+        self.figure = self.ex.plotly_figure(frame)
+        self.out.outputs = ({"output_type": "display_data", "metadata": {},
+                             "data": {"application/vnd.plotly.v1+json": self.figure,
+                                      "text/plain": frame.get("title", "")}},)
+
     def _draw(self, r: Response) -> None:
         frame = r.frame
-        with self.fig.batch_update():
-            for k, d in enumerate(frame["data"]):
-                if d and k < len(self.fig.data):
-                    self.fig.data[k].update(d)
-            self.fig.layout.title = {"text": frame["title"], "font": {"size": 17}}
+        self._show(frame)
         self.summary.value = frame["summary"]
         self.answers += 1
         how = "from the cache" if r.cached else f"in {r.seconds:.2f} s"

@@ -6,7 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..explorer import Choice, Explorer, Slider, plot_layout
+from ..explorer import Choice, Explorer, Slider, log_axis, plot_layout
 from ..frequency import bode_models, resonances
 from ..parameters import PhysicalParameters, normalize
 
@@ -95,7 +95,7 @@ def bode_explorer(
         ),
         compute=compute, traces=traces,
         layout=plot_layout("frequency ω [rad/s]", "magnitude [dB]",
-                           xaxis={"title": {"text": "frequency ω [rad/s]"}, "type": "log"}),
+                           xaxis=log_axis("frequency ω [rad/s]")),
         alt="Bode magnitude in decibels against frequency on a logarithmic axis of the chosen "
             "model (distributed, lumped or second-order lumped) for the chosen distributed "
             "damping, its resonances marked, the distributed model at the paper's damping dotted",

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..explorer import Choice, Explorer, Slider, plot_layout
+from ..explorer import Choice, Explorer, Slider, line_trace, plot_layout
 from ..models import Filippov, FirstOrder, SaveAt, TorsionalModel, simulate
 from ..operating import OperatingPoint
 from ..parameters import normalize
@@ -79,14 +79,10 @@ def distributed_explorer(
                 "summary": _summary(r)}
 
     traces = (
-        {"type": "scatter", "mode": "lines", "name": "bit speed z<sub>1</sub>",
-         "line": {"color": "#d62728", "width": 2}},
-        {"type": "scatter", "mode": "lines", "name": "table speed φ<sub>t</sub>(0, t)",
-         "line": {"color": "#1f77b4", "width": 1.5}},
-        {"type": "scatter", "mode": "lines", "name": "Ω<sub>0</sub> (desired)",
-         "line": {"color": "black", "dash": "dot"}},
-        {"type": "scatter", "mode": "lines", "name": "bit stuck",
-         "line": {"color": "#555", "width": 6}},
+        line_trace("bit speed z<sub>1</sub>", "bit"),
+        line_trace("table speed φ<sub>t</sub>(0, t)", "table"),
+        line_trace("Ω<sub>0</sub> (desired)", "set point"),
+        line_trace("bit stuck", "stuck"),
     )
     return Explorer(
         controls=(

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..explorer import Explorer, Slider, plot_layout
+from ..explorer import Explorer, Slider, line_trace, plot_layout
 from ..lumped import physical_gains, simulate_lumped_fixed, stability_margin
 from ..operating import OperatingPoint
 
@@ -71,14 +71,10 @@ def lumped_explorer(
                 "summary": _summary(r, margin)}
 
     traces = (
-        {"type": "scatter", "mode": "lines", "name": "bit speed",
-         "line": {"color": "#d62728", "width": 2}},
-        {"type": "scatter", "mode": "lines", "name": "table speed",
-         "line": {"color": "#1f77b4", "width": 1.5}},
-        {"type": "scatter", "mode": "lines", "name": "Ω<sub>0</sub> (desired)",
-         "line": {"color": "black", "dash": "dot"}},
-        {"type": "scatter", "mode": "lines", "name": "bit stuck",
-         "line": {"color": "#555", "width": 6}},
+        line_trace("bit speed", "bit"),
+        line_trace("table speed", "table"),
+        line_trace("Ω<sub>0</sub> (desired)", "set point"),
+        line_trace("bit stuck", "stuck"),
     )
     return Explorer(
         controls=(

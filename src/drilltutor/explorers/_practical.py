@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from ..explorer import Choice, Explorer, Slider, plot_layout
+from ..explorer import Choice, Explorer, Slider, log_axis, plot_layout
 from ..models import simulate
 from ..operating import OperatingPoint
 from ..parameters import mu_max, normalize
@@ -135,8 +135,7 @@ def practical_explorer(
         compute=compute, traces=traces,
         layout=plot_layout("time t [s]", ylabel,
                            xaxis={"title": {"text": "time t [s]"}, "range": [0, t_end]},
-                           # powers of ten only: Plotly labels minor log ticks in a small font
-                           yaxis={"title": {"text": ylabel}, "type": "log", "dtick": 1}),
+                           yaxis=log_axis(ylabel)),
         alt="The distance to the equilibrium from rest against time on a log scale, with the "
             "certified radius of the chosen method and the simulated attractor as horizontal lines",
     )

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..explorer import Explorer, Slider, plot_layout
+from ..explorer import Explorer, Slider, line_trace, plot_layout
 from ..models import Filippov, Perturbed, SaveAt, simulate
 from ..operating import OperatingPoint
 
@@ -80,14 +80,10 @@ def stick_slip_explorer(
                 "summary": _summary(r, s)}
 
     traces = (
-        {"type": "scatter", "mode": "lines", "name": "bit speed z<sub>1</sub>",
-         "line": {"color": "#d62728", "width": 1.5}},
-        {"type": "scatter", "mode": "lines", "name": "Ω<sub>0</sub> (set point)",
-         "line": {"color": "black", "dash": "dot"}},
-        {"type": "scatter", "mode": "lines", "name": "bit stuck",
-         "line": {"color": "#555", "width": 6}},
-        {"type": "scatter", "mode": "lines", "name": "phase portrait (last third)",
-         "line": {"color": "#1f77b4", "width": 1.2}, "xaxis": "x2", "yaxis": "y2"},
+        line_trace("bit speed z<sub>1</sub>", "bit", width=1.5),
+        line_trace("Ω<sub>0</sub> (set point)", "set point"),
+        line_trace("bit stuck", "stuck"),
+        line_trace("phase portrait (last third)", "table", width=1.2, xaxis="x2", yaxis="y2"),
         {"type": "scatter", "mode": "markers", "name": "equilibrium",
          "marker": {"color": "black", "size": 9, "symbol": "x"}, "xaxis": "x2", "yaxis": "y2"},
     )

@@ -33,9 +33,10 @@ def theorem1_explorer(
     exact rate.
 
     The compute is one call of :func:`drilltutor.theorem1.decay_rate` (rigorous form, the
-    library's search to the absolute tolerance ``tol``; its first solve, at ``mu = 0``, is
-    Theorem 1), one of :func:`drilltutor.parameters.mu_max` (the paper's Eq. (23)) and one
-    of :func:`drilltutor.spectrum.true_decay_rate` (the exact spectrum).
+    library's search within ``[0, min(mu_max, exact rate)]`` to the absolute tolerance
+    ``tol``; its first solve, at ``mu = 0``, is Theorem 1), one of
+    :func:`drilltutor.parameters.mu_max` (the paper's Eq. (23)) and one of
+    :func:`drilltutor.spectrum.true_decay_rate` (the exact spectrum).
 
     Parameters
     ----------
@@ -66,7 +67,9 @@ def theorem1_explorer(
         exact = true_decay_rate(p, kp, ki)
         bound = min(mm, exact) if exact > 0 else mm  # no certified rate can exceed it
         width = max(tol * bound, 1e-7)
-        res = decay_rate(N, kp, ki, tol=width, form="rigorous", params=p)
+        # the search within [0, bound] (cap): no bracket growth from mu_start, one LMI solve
+        # fewer at N = 5 (an LMI solve is most of an answer's time, benchmarks/bench_explorers)
+        res = decay_rate(N, kp, ki, tol=width, cap=bound, form="rigorous", params=p)
         first = "feasible" if res.certified else res.certificate.verdict
         if res.certified:
             said = (f"Theorem 1 at N = {N}: <b>feasible</b>; Corollary 1 certifies "
