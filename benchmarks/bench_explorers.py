@@ -4,10 +4,12 @@
 
 For each explorer of ``drilltutor.explorers``: the time of a live answer at the defaults moved
 off the precomputed grid (uncached, what a reader waits for after moving a control), the best
-and median of ``--repeat`` such answers (each at a fresh value), the same at the explorer's
-heaviest setting (``HEAVIEST`` below), and the CPU time of the process over the row.  The first
-answer of a process also pays one-off costs (numba compilation, imports): it is reported apart
-as "first".  Targets: 1 s at the defaults (0.5 s for a simulation), the heaviest setting
+and median wall time of ``--repeat`` such answers (each at a fresh value) and their median CPU
+time (this process, every thread), the same at the explorer's heaviest setting (``HEAVIEST``
+below), and the load average when the row started.  On a shared machine the wall time is about
+the CPU time times load / cores; the CPU time is what the code costs.  The first answer of a
+process also pays one-off costs (numba compilation, imports): it is reported apart as "first".
+Targets: 1 s at the defaults (0.5 s for a simulation), the heaviest setting
 busy-but-responsive (no target: the explorer shows "computing…").
 """
 
@@ -25,7 +27,9 @@ HEAVIEST = {
     "lumped_explorer": {"omega0": 25.0, "kp": 1e-4},
     "distributed_explorer": {"cells": 320},
     "theorem1_explorer": {"N": 5},
-    "practical_explorer": {"N": 5},
+    "practical_explorer": {"N": 8},
+    "closed_loop_explorer": {"delay": 0.1},
+    "bode_explorer": {"gamma_t": 2.0},
     "design_explorer": {"kp": 1e-2},
     "stick_slip_explorer": {"omega0": 2.0},
     "legendre_explorer": {"N": 40},
@@ -48,8 +52,14 @@ def _nudged(ex, k: int, base: dict) -> dict:
     return out
 
 
-def _times(ex, repeat: int, base: dict) -> list[float]:
-    return [ex.respond(**_nudged(ex, k, base)).seconds for k in range(repeat)]
+def _times(ex, repeat: int, base: dict) -> tuple[list[float], list[float]]:
+    """Wall and CPU seconds of ``repeat`` uncached answers near ``base``."""
+    walls, cpus = [], []
+    for k in range(repeat):
+        c0 = time.process_time()
+        walls.append(ex.respond(**_nudged(ex, k, base)).seconds)
+        cpus.append(time.process_time() - c0)
+    return walls, cpus
 
 
 def main() -> int:
@@ -59,22 +69,24 @@ def main() -> int:
     args = ap.parse_args()
     load = os.getloadavg()
     print(f"cores {os.cpu_count()}, load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}")
-    head = ("explorer", "first [s]", "defaults best [s]", "median [s]", "target [s]",
-            "heaviest", "heaviest best [s]", "cpu [s]")
+    head = ("explorer", "load", "first [s]", "defaults wall best [s]", "median [s]",
+            "cpu median [s]", "target [s]", "heaviest", "wall best [s]", "cpu [s]")
     rows = []
     for name, factory in available().items():
         if args.only and name != args.only:
             continue
-        c0 = time.process_time()
+        row_load = os.getloadavg()[0]
         ex = factory()
         first = ex.respond(**_nudged(ex, 99, {})).seconds
-        d = _times(ex, args.repeat, {})
+        d, dc = _times(ex, args.repeat, {})
         heavy = HEAVIEST.get(name, {})
-        h = _times(ex, max(1, args.repeat // 2), heavy) if heavy else []
-        rows.append((name, f"{first:.3f}", f"{min(d):.3f}", f"{statistics.median(d):.3f}",
+        h, hc = _times(ex, max(1, args.repeat // 2), heavy) if heavy else ([], [])
+        rows.append((name, f"{row_load:.1f}", f"{first:.3f}", f"{min(d):.3f}",
+                     f"{statistics.median(d):.3f}", f"{statistics.median(dc):.3f}",
                      "0.5" if name in SIMULATIONS else "1.0",
                      ", ".join(f"{k}={v:g}" for k, v in heavy.items()) or "-",
-                     f"{min(h):.3f}" if h else "-", f"{time.process_time() - c0:.2f}"))
+                     f"{min(h):.3f}" if h else "-",
+                     f"{statistics.median(hc):.3f}" if hc else "-"))
     widths = [max(len(str(r[i])) for r in (head, *rows)) for i in range(len(head))]
     for r in (head, *rows):
         print("  ".join(str(v).ljust(w) for v, w in zip(r, widths, strict=True)))

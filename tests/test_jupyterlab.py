@@ -1,9 +1,11 @@
 """Run every chapter in a real JupyterLab, offline, as a reader would (issue 16).
 
 A JupyterLab server (the venv's, with jupyterlab-myst, jupyterlab-plotly, ipywidgets and
-anywidget) is started on 127.0.0.1 with a random port and token, the repository as root and
-throwaway Jupyter config / data / runtime / settings / workspace directories (the venv's
-labextensions still load: they live in ``sys.prefix/share/jupyter``).  Debian's ``chromium``
+anywidget) is started on 127.0.0.1 with a random port and token, a throwaway copy of
+``book/`` as its root (JupyterLab saves a notebook it runs: the repository's stored notebooks
+stay as ``tools/execute.py`` made them; autosave is off too) and throwaway Jupyter config /
+data / runtime / settings / workspace directories (the venv's labextensions still load: they
+live in ``sys.prefix/share/jupyter``).  Debian's ``chromium``
 drives it through Playwright (never ``playwright install``) with every request that leaves
 127.0.0.1 aborted and counted.  For each chapter notebook ``book/NN_*.ipynb`` with ``NN >= 02``:
 
@@ -103,13 +105,19 @@ LAB_SETTINGS = {
     # no "get notified about Jupyter news?" toast, no update check
     "@jupyterlab/apputils-extension/notification": {"fetchNews": "false",
                                                     "checkForUpdates": False},
+    # the run's outputs are never written back (the served copy is thrown away anyway)
+    "@jupyterlab/docmanager-extension/plugin": {"autosave": False},
 }
 
 
 @contextlib.contextmanager
 def lab_server(root: Path):
-    """A JupyterLab server on 127.0.0.1 serving ``root``; yields ``(url, token, log_path)``."""
+    """A JupyterLab server on 127.0.0.1 serving a copy of ``root/book`` (as ``book/`` of a
+    throwaway root); yields ``(url, token, log_path)``."""
     tmp = Path(tempfile.mkdtemp(prefix="dt-jlab-"))
+    served = tmp / "root"
+    shutil.copytree(root / "book", served / "book",
+                    ignore=shutil.ignore_patterns("_build", ".ipynb_checkpoints", "__pycache__"))
     env = dict(os.environ)
     for var, sub in (("JUPYTER_CONFIG_DIR", "config"), ("JUPYTER_DATA_DIR", "data"),
                      ("JUPYTER_RUNTIME_DIR", "runtime"), ("JUPYTERLAB_SETTINGS_DIR", "settings"),
@@ -132,11 +140,11 @@ def lab_server(root: Path):
         proc = subprocess.Popen(
             [str(jupyter), "lab", "--no-browser", "--ip=127.0.0.1", f"--port={port}",
              "--ServerApp.port_retries=0", f"--IdentityProvider.token={token}",
-             f"--ServerApp.root_dir={root}", "--allow-root",
+             f"--ServerApp.root_dir={served}", "--allow-root",
              "--LabApp.extension_manager=readonly", "--LabApp.news_url=",
              "--LabApp.expose_app_in_browser=True",
              "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate"],
-            env=env, stdout=log, stderr=subprocess.STDOUT, cwd=root)
+            env=env, stdout=log, stderr=subprocess.STDOUT, cwd=served)
     url = f"http://127.0.0.1:{port}"
     try:
         deadline = time.monotonic() + 300  # a loaded CI machine
@@ -506,7 +514,7 @@ def test_chapter_runs_in_jupyterlab(lab, lab_browser, rel):
             record["answer_wall_s"] = {"median": walls[len(walls) // 2], "max": walls[-1]}
     finally:
         real = [u for u in blocked if not IGNORABLE.search(u)]
-        record.update(blocked=blocked, console_errors=console[:20])
+        record.update(blocked=blocked, console_errors=console[:20], problems=problems)
         (OUT / f"{name}.json").write_text(json.dumps(record, indent=1))
         page.close()
         ctx.close()

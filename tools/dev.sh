@@ -44,15 +44,24 @@ case "${1:-}" in
     "$VENV/bin/ruff" check src tests benchmarks book
     # one BLAS thread per worker: the tests run on two processes of a 2-core machine
     export OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
-    # unit tests, then every chapter notebook re-executed (nbval).  The browser checks (the built
-    # book in Chromium: tests/test_browser.py; every chapter in a real JupyterLab:
-    # tests/test_jupyterlab.py) are not part of this command this round: after the chapters'
-    # second reading they fail on pages still to finish (see the issues).  Run them with
-    #   .venv/bin/pytest -q tests -m browser --ignore=tests/test_jupyterlab.py
-    #   .venv/bin/pytest -q -n 2 tests/test_jupyterlab.py -m browser
-    "$VENV/bin/pytest" -q -n 2 tests -m "not browser"
-    "$VENV/bin/pytest" -q -n 2 --dist loadfile --nbval-lax \
+    step() {  # $1 = what; the rest = the command; prints how long it took
+      local what="$1" t0=$SECONDS
+      shift
+      "$@"
+      echo "dev.sh test: $what took $((SECONDS - t0)) s"
+    }
+    # unit tests, then every chapter notebook re-executed (nbval)
+    step "unit tests" "$VENV/bin/pytest" -q -n 2 tests -m "not browser"
+    step "nbval" "$VENV/bin/pytest" -q -n 2 --dist loadfile --nbval-lax \
       --nbval-sanitize-with tests/nbval_sanitize.cfg book
+    # the browser checks, in Debian's chromium: the built book at 1280 and 390 px
+    # (tests/test_browser.py reads _build/html), then every chapter run in a real JupyterLab,
+    # offline (tests/test_jupyterlab.py)
+    ensure_chromium
+    step "book build" build_book
+    DRILLTUTOR_BOOK_BUILT=1 step "static book in chromium" \
+      "$VENV/bin/pytest" -q -n 2 tests/test_browser.py -m browser
+    step "chapters in JupyterLab" "$VENV/bin/pytest" -q -n 2 tests/test_jupyterlab.py -m browser
     ;;
   *)
     echo "usage: bash tools/dev.sh book|test" >&2
