@@ -55,6 +55,8 @@ from pathlib import Path
 import pytest
 from test_browser import CHROMIUM, CHROMIUM_ARGS  # the one way to start Debian's chromium
 
+from drilltutor import inline
+
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "_build" / "jupyterlab"
 SHOTS = ROOT / "_build" / "screenshots" / "jupyterlab"
@@ -338,12 +340,16 @@ def source_problems(nb: dict) -> tuple[list[str], int]:
             problems.append(f"markdown cell {k}: directives JupyterLab does not render: "
                             f"{sorted(dirs)}")
         solutions += len(re.findall(r"^\s*(?:`{3,}|:{3,})\s*\{solution\}", src, re.M))
-        n_eval = len(re.findall(r"\{eval\}`", src))
+        # one stored value per distinct expression (jupyterlab-myst looks a role's value up by
+        # its expression, so a number used twice in a cell is stored once)
+        wanted = set(inline.expressions(src))
         stored = cell.get("metadata", {}).get("user_expressions") or []
-        ok = [e for e in stored if (e.get("result") or {}).get("status") == "ok"]
-        if n_eval and len(ok) < n_eval:
-            problems.append(f"markdown cell {k}: {n_eval} {{eval}} role(s), {len(ok)} stored "
-                            "value(s): a reader opening the notebook sees the expression")
+        ok = {e.get("expression") for e in stored
+              if (e.get("result") or {}).get("status") == "ok"}
+        if wanted - ok:
+            problems.append(f"markdown cell {k}: {{eval}} role(s) without a stored value "
+                            f"{sorted(wanted - ok)}: a reader opening the notebook sees the "
+                            "expression")
     return problems, solutions
 
 
