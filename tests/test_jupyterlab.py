@@ -82,7 +82,9 @@ LAB_DIRECTIVES = {"prf:theorem", "prf:definition", "prf:lemma", "prf:proof", "pr
                   "list-table", "code", "code-block", "dropdown", "tab-set", "tab-item",
                   "card", "grid", "margin", "aside", "div", "raw", "csv-table"}
 ROLE_RE = re.compile(r"\{([a-z][a-z0-9:_-]*)\}`")
-DIRECTIVE_RE = re.compile(r"^\s*(?:`{3,}|:{3,})\s*\{([a-z][a-z0-9:_-]*)\}", re.M)
+#: a directive's opening fence (spaces only: ``\s`` would run across lines and read a closing
+#: fence followed by a line starting with a role such as {eq} as a directive)
+DIRECTIVE_RE = re.compile(r"^[ \t]*(?:`{3,}|:{3,})[ \t]*\{([a-z][a-z0-9:_-]*)\}", re.M)
 #: MyST source a reader must never see in rendered Markdown
 RAW_MYST = re.compile(r"\{(?:prf:|exercise|solution|glue|eq\}|numref|cite|eval|doc\}|ref\}|"
                       r"math\}|figure|admonition)|```|:::\{")
@@ -339,7 +341,7 @@ def source_problems(nb: dict) -> tuple[list[str], int]:
         if dirs:
             problems.append(f"markdown cell {k}: directives JupyterLab does not render: "
                             f"{sorted(dirs)}")
-        solutions += len(re.findall(r"^\s*(?:`{3,}|:{3,})\s*\{solution\}", src, re.M))
+        solutions += len(re.findall(r"^[ \t]*(?:`{3,}|:{3,})[ \t]*\{solution\}", src, re.M))
         # one stored value per distinct expression (jupyterlab-myst looks a role's value up by
         # its expression, so a number used twice in a cell is stored once)
         wanted = set(inline.expressions(src))
