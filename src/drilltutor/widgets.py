@@ -1,7 +1,7 @@
 """Interactive figures of the book's chapters: the face of :mod:`drilltutor.explorer`.
 
 Every chapter's interactive figure is an :class:`Explorer` (one definition, two renderings:
-live ipywidgets and a Plotly ``FigureWidget`` with a kernel, the precomputed grid kernel-free
+live ipywidgets controls and a Plotly figure with a kernel, the precomputed grid kernel-free
 in the static book); the chapters' own explorers are in :mod:`drilltutor.explorers`.  The
 kernel-free figure itself is :class:`KernelFreeFigure` (:mod:`drilltutor.plots.kernelfree`).
 """
