@@ -208,3 +208,13 @@ def test_shared_styles_and_log_axes():
             if key.startswith(("xaxis", "yaxis")) and ax.get("type") == "log":
                 assert ax.get("dtick") == 1 or ax.get("tickvals"), (name, key)
                 assert ax.get("tickfont", layout["font"])["size"] >= 16, (name, key)
+
+
+def test_dropdown_labels_are_plain_text():
+    pytest.importorskip("ipywidgets")
+    from drilltutor.explorer import _plain
+
+    assert _plain("k<sub>p</sub> &amp; Ω<sub>0</sub>") == "kₚ & Ω₀"
+    assert _plain("lumped H<sub>LPM</sub>") == "lumped HLPM"  # no subscript capitals: dropped
+    c = Choice("m", "model", ("a", "b"), labels=("H<sub>DPM</sub>", "x<sup>2</sup>"))
+    assert [o[0] for o in c.widget().options] == ["HDPM", "x²"]

@@ -321,7 +321,9 @@ class Choice:
         """The live dropdown."""
         import ipywidgets as w
 
-        return w.Dropdown(options=list(zip(self.shown(), self.options, strict=True)),
+        # a dropdown shows plain text, never raw markup such as <sub>
+        shown = [_plain(t) for t in self.shown()]
+        return w.Dropdown(options=list(zip(shown, self.options, strict=True)),
                           value=self.default, layout=w.Layout(width="auto"))
 
 
@@ -612,6 +614,27 @@ class _LiveView:
         self.answers += 1
         how = "from the cache" if r.cached else f"in {r.seconds:.2f} s"
         self.status.value = f"answered {how} (#{self.answers})"
+
+
+_SUB = str.maketrans("0123456789aehijklmnoprstuvx", "₀₁₂₃₄₅₆₇₈₉ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓ")
+_SUP = str.maketrans("0123456789-+", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺")
+
+
+def _plain(label: str) -> str:
+    """An HTML label as plain text: ``<sub>``/``<sup>`` as Unicode where every character has
+    a sub/superscript form, any other tag dropped, entities decoded."""
+    import html
+    import re
+
+    def script(m: re.Match, table: dict) -> str:
+        inner = m.group(1)
+        out = inner.translate(table)
+        return out if all(a != b or not a.strip() for a, b in zip(inner, out, strict=True)) \
+            else inner
+
+    label = re.sub(r"<sub>(.*?)</sub>", lambda m: script(m, _SUB), label)
+    label = re.sub(r"<sup>(.*?)</sup>", lambda m: script(m, _SUP), label)
+    return html.unescape(re.sub(r"<[^>]+>", "", label))
 
 
 def _one_line(exc: BaseException) -> str:
