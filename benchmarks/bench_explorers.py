@@ -44,7 +44,9 @@ def _nudged(ex, k: int, base: dict) -> dict:
 
     out = dict(base)
     for c in ex.controls:
-        if isinstance(c, Slider) and not c.integer and c.name not in base:
+        # a slider with its own step (a delay in steps of 20 ms) only reaches its steps: not
+        # nudged (an off-step value such as a 0.7 ms delay is no state a reader can choose)
+        if isinstance(c, Slider) and not c.integer and c.step is None and c.name not in base:
             span = c.hi - c.lo
             v = ex.defaults()[c.name] * (1 + 0.013 * (k + 1)) if c.log \
                 else ex.defaults()[c.name] + 0.0071 * (k + 1) * span
