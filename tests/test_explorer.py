@@ -218,3 +218,9 @@ def test_dropdown_labels_are_plain_text():
     assert _plain("lumped H<sub>LPM</sub>") == "lumped HLPM"  # no subscript capitals: dropped
     c = Choice("m", "model", ("a", "b"), labels=("H<sub>DPM</sub>", "x<sup>2</sup>"))
     assert [o[0] for o in c.widget().options] == ["HDPM", "x²"]
+
+
+def test_a_stepped_slider_answers_on_its_steps():
+    s = Slider("h", "delay", 0.0, 0.1, (0.0, 0.02), 0.0, step=0.02)
+    assert s.value(0.0007) == 0.0 and s.value(0.031) == 0.04 and s.value(0.3) == 0.1
+    assert Slider("a", "a", 0.1, 5.0, (1.0,), 1.0).value(1.2345) == 1.2345  # no step: as is

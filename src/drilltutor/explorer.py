@@ -235,9 +235,14 @@ class Slider:
         object.__setattr__(self, "default", float(self.default))
 
     def value(self, v: Any) -> float | int:
-        """``v`` clipped to the range (whole for an integer slider)."""
+        """``v`` clipped to the range (whole for an integer slider; on a step of a linear
+        slider with its own ``step``, the values its live widget reaches)."""
         x = min(max(_finite(self.name, v), self.lo), self.hi)
-        return int(round(x)) if self.integer else x
+        if self.integer:
+            return int(round(x))
+        if self.step and not self.log:
+            x = min(round(self.lo + round((x - self.lo) / self.step) * self.step, 12), self.hi)
+        return x
 
     def kernel_free(self) -> Control:
         """The static control: the grid, starting at the value nearest the default."""
