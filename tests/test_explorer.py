@@ -10,7 +10,14 @@ import numpy as np
 import pytest
 
 from drilltutor import DrilltutorError, inline
-from drilltutor.explorer import Choice, Explorer, Slider, plot_layout
+from drilltutor.explorer import (
+    STATIC_GRID_ENV,
+    Choice,
+    Explorer,
+    Slider,
+    plot_layout,
+    static_grid_wanted,
+)
 
 CALLS: list[dict] = []
 
@@ -66,7 +73,8 @@ def test_respond_clips_caches_and_cleans():
     assert again.cached and len(CALLS) == 1
 
 
-def test_static_rendering_is_the_grid_and_seeds_the_cache():
+def test_static_rendering_is_the_grid_and_seeds_the_cache(monkeypatch):
+    monkeypatch.setenv(STATIC_GRID_ENV, "1")  # as tools/execute.py runs the book's kernels
     ex = _explorer()
     CALLS.clear()
     kf = ex.static()
@@ -79,12 +87,61 @@ def test_static_rendering_is_the_grid_and_seeds_the_cache():
     bundle = ex._repr_mimebundle_()
     assert {"text/html", "application/vnd.plotly.v1+json"} <= set(bundle)
     assert "application/vnd.jupyter.widget-view+json" not in bundle  # no kernel here
+    assert bundle["text/html"] == html  # the grid, stored
     json.dumps(bundle["application/vnd.plotly.v1+json"], allow_nan=False)
+
+
+def test_a_kernel_run_computes_the_default_only_then_on_demand(monkeypatch):
+    monkeypatch.delenv(STATIC_GRID_ENV, raising=False)  # Jupyter, nbval, the JupyterLab test
+    assert not static_grid_wanted()
+    ex = _explorer()
+    CALLS.clear()
+    bundle = ex._repr_mimebundle_()
+    assert CALLS == [{"a": 1.0, "kind": "sin"}]  # the default state, nothing else
+    assert "dt-kernelfree" not in bundle["text/html"] and "explorer over a, kind" \
+        in bundle["text/html"].lower()
+    assert bundle["application/vnd.plotly.v1+json"]["layout"]["title"]["text"] == "a = 1"
+    assert not ex.respond(a=2.0, kind="cos").cached and len(CALLS) == 2  # on demand
+    assert ex.respond(a=2.0, kind="cos").cached and len(CALLS) == 2      # then cached
+    monkeypatch.setenv(STATIC_GRID_ENV, "0")
+    assert not static_grid_wanted()  # only "1" switches it on
+
+
+def test_tools_execute_stores_the_grid(tmp_path):
+    """The storing run (tools/execute.py) switches the grid on in the kernel it starts."""
+    import importlib.util
+    from pathlib import Path
+
+    import nbformat
+
+    root = Path(__file__).resolve().parents[1]
+    spec = importlib.util.spec_from_file_location("dt_execute", root / "tools" / "execute.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    assert mod.kernel_env()[STATIC_GRID_ENV] == "1"
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell(
+        "import os\n"
+        "from drilltutor.explorer import Choice, Explorer, Slider, plot_layout\n"
+        "calls = []\n"
+        "def f(a, kind):\n"
+        "    calls.append(a)\n"
+        "    return {'data': [{'x': [0, 1], 'y': [0, a]}], 'title': str(a)}\n"
+        "ex = Explorer([Slider('a', 'a', 0.1, 5.0, (0.5, 1.0, 2.0), 1.0),\n"
+        "               Choice('kind', 'kind', ('sin', 'cos'))], f, [{'type': 'scatter'}],\n"
+        "              plot_layout('x', 'y'))\n"
+        "ex"), nbformat.v4.new_code_cell("len(calls)")]
+    path = tmp_path / "t.ipynb"
+    nbformat.write(nb, path)
+    mod.execute(path, timeout=120)
+    out = nbformat.read(path, as_version=4)
+    html = out.cells[0].outputs[0]["data"]["text/html"]
+    assert "dt-kernelfree" in html  # the kernel-free figure with its grid
+    assert out.cells[1].outputs[0]["data"]["text/plain"] == "6"  # every grid state, once
 
 
 def test_live_view_drops_superseded_requests():
     pytest.importorskip("ipywidgets")
-    pytest.importorskip("plotly")
     from drilltutor.explorer import _LiveView
 
     gate = threading.Event()
@@ -108,7 +165,10 @@ def test_live_view_drops_superseded_requests():
     assert seen[1] == 1.5 and seen[-1] == pytest.approx(4.5)
     assert len(seen) <= 3  # the default, the first move, the last one: the middle ones dropped
     assert view.answers == 1 and "#1" in view.status.value
-    assert view.fig.layout.title.text == "a = 4.5"
+    assert view.figure["layout"]["title"]["text"] == "a = 4.5"
+    (shown,) = view.out.outputs  # the one figure the Output shows, as Plotly's MIME bundle
+    assert shown["data"]["application/vnd.plotly.v1+json"] == view.figure
+    json.dumps(shown, allow_nan=False)
 
 
 def test_inline_expressions_and_check(tmp_path):
@@ -128,3 +188,39 @@ def test_inline_expressions_and_check(tmp_path):
     nb.write_text(json.dumps({"cells": [cell]}))
     with pytest.raises(inline.StaleNumbersError, match="not stored"):
         inline.check(nb, {"x": 1.5, "n": 3})
+
+
+def test_shared_styles_and_log_axes():
+    import plotly.graph_objects as go
+
+    from drilltutor.explorer import TRACE_STYLES, line_trace, log_axis
+    from drilltutor.explorers import available
+
+    t = line_trace("bit", "bit", width=1.5, xaxis="x2")
+    assert t["line"] == {**TRACE_STYLES["bit"], "width": 1.5} and t["xaxis"] == "x2"
+    assert line_trace("b", "bit")["line"] is not TRACE_STYLES["bit"]  # a copy, never shared
+    with pytest.raises(DrilltutorError):
+        line_trace("b", "nope")
+    go.Layout(xaxis=log_axis("ω"))  # Plotly accepts it
+    for name, factory in available().items():  # every log axis: no small minor labels
+        layout = factory().layout
+        for key, ax in layout.items():
+            if key.startswith(("xaxis", "yaxis")) and ax.get("type") == "log":
+                assert ax.get("dtick") == 1 or ax.get("tickvals"), (name, key)
+                assert ax.get("tickfont", layout["font"])["size"] >= 16, (name, key)
+
+
+def test_dropdown_labels_are_plain_text():
+    pytest.importorskip("ipywidgets")
+    from drilltutor.explorer import _plain
+
+    assert _plain("k<sub>p</sub> &amp; Ω<sub>0</sub>") == "kₚ & Ω₀"
+    assert _plain("lumped H<sub>LPM</sub>") == "lumped HLPM"  # no subscript capitals: dropped
+    c = Choice("m", "model", ("a", "b"), labels=("H<sub>DPM</sub>", "x<sup>2</sup>"))
+    assert [o[0] for o in c.widget().options] == ["HDPM", "x²"]
+
+
+def test_a_stepped_slider_answers_on_its_steps():
+    s = Slider("h", "delay", 0.0, 0.1, (0.0, 0.02), 0.0, step=0.02)
+    assert s.value(0.0007) == 0.0 and s.value(0.031) == 0.04 and s.value(0.3) == 0.1
+    assert Slider("a", "a", 0.1, 5.0, (1.0,), 1.0).value(1.2345) == 1.2345  # no step: as is

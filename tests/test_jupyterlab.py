@@ -1,9 +1,11 @@
 """Run every chapter in a real JupyterLab, offline, as a reader would (issue 16).
 
 A JupyterLab server (the venv's, with jupyterlab-myst, jupyterlab-plotly, ipywidgets and
-anywidget) is started on 127.0.0.1 with a random port and token, the repository as root and
-throwaway Jupyter config / data / runtime / settings / workspace directories (the venv's
-labextensions still load: they live in ``sys.prefix/share/jupyter``).  Debian's ``chromium``
+anywidget) is started on 127.0.0.1 with a random port and token, a throwaway copy of
+``book/`` as its root (JupyterLab saves a notebook it runs: the repository's stored notebooks
+stay as ``tools/execute.py`` made them; autosave is off too) and throwaway Jupyter config /
+data / runtime / settings / workspace directories (the venv's labextensions still load: they
+live in ``sys.prefix/share/jupyter``).  Debian's ``chromium``
 drives it through Playwright (never ``playwright install``) with every request that leaves
 127.0.0.1 aborted and counted.  For each chapter notebook ``book/NN_*.ipynb`` with ``NN >= 02``:
 
@@ -53,6 +55,8 @@ from pathlib import Path
 import pytest
 from test_browser import CHROMIUM, CHROMIUM_ARGS  # the one way to start Debian's chromium
 
+from drilltutor import inline
+
 ROOT = Path(__file__).resolve().parents[1]
 OUT = ROOT / "_build" / "jupyterlab"
 SHOTS = ROOT / "_build" / "screenshots" / "jupyterlab"
@@ -78,7 +82,9 @@ LAB_DIRECTIVES = {"prf:theorem", "prf:definition", "prf:lemma", "prf:proof", "pr
                   "list-table", "code", "code-block", "dropdown", "tab-set", "tab-item",
                   "card", "grid", "margin", "aside", "div", "raw", "csv-table"}
 ROLE_RE = re.compile(r"\{([a-z][a-z0-9:_-]*)\}`")
-DIRECTIVE_RE = re.compile(r"^\s*(?:`{3,}|:{3,})\s*\{([a-z][a-z0-9:_-]*)\}", re.M)
+#: a directive's opening fence (spaces only: ``\s`` would run across lines and read a closing
+#: fence followed by a line starting with a role such as {eq} as a directive)
+DIRECTIVE_RE = re.compile(r"^[ \t]*(?:`{3,}|:{3,})[ \t]*\{([a-z][a-z0-9:_-]*)\}", re.M)
 #: MyST source a reader must never see in rendered Markdown
 RAW_MYST = re.compile(r"\{(?:prf:|exercise|solution|glue|eq\}|numref|cite|eval|doc\}|ref\}|"
                       r"math\}|figure|admonition)|```|:::\{")
@@ -103,13 +109,19 @@ LAB_SETTINGS = {
     # no "get notified about Jupyter news?" toast, no update check
     "@jupyterlab/apputils-extension/notification": {"fetchNews": "false",
                                                     "checkForUpdates": False},
+    # the run's outputs are never written back (the served copy is thrown away anyway)
+    "@jupyterlab/docmanager-extension/plugin": {"autosave": False},
 }
 
 
 @contextlib.contextmanager
 def lab_server(root: Path):
-    """A JupyterLab server on 127.0.0.1 serving ``root``; yields ``(url, token, log_path)``."""
+    """A JupyterLab server on 127.0.0.1 serving a copy of ``root/book`` (as ``book/`` of a
+    throwaway root); yields ``(url, token, log_path)``."""
     tmp = Path(tempfile.mkdtemp(prefix="dt-jlab-"))
+    served = tmp / "root"
+    shutil.copytree(root / "book", served / "book",
+                    ignore=shutil.ignore_patterns("_build", ".ipynb_checkpoints", "__pycache__"))
     env = dict(os.environ)
     for var, sub in (("JUPYTER_CONFIG_DIR", "config"), ("JUPYTER_DATA_DIR", "data"),
                      ("JUPYTER_RUNTIME_DIR", "runtime"), ("JUPYTERLAB_SETTINGS_DIR", "settings"),
@@ -132,11 +144,11 @@ def lab_server(root: Path):
         proc = subprocess.Popen(
             [str(jupyter), "lab", "--no-browser", "--ip=127.0.0.1", f"--port={port}",
              "--ServerApp.port_retries=0", f"--IdentityProvider.token={token}",
-             f"--ServerApp.root_dir={root}", "--allow-root",
+             f"--ServerApp.root_dir={served}", "--allow-root",
              "--LabApp.extension_manager=readonly", "--LabApp.news_url=",
              "--LabApp.expose_app_in_browser=True",
              "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate"],
-            env=env, stdout=log, stderr=subprocess.STDOUT, cwd=root)
+            env=env, stdout=log, stderr=subprocess.STDOUT, cwd=served)
     url = f"http://127.0.0.1:{port}"
     try:
         deadline = time.monotonic() + 300  # a loaded CI machine
@@ -329,13 +341,17 @@ def source_problems(nb: dict) -> tuple[list[str], int]:
         if dirs:
             problems.append(f"markdown cell {k}: directives JupyterLab does not render: "
                             f"{sorted(dirs)}")
-        solutions += len(re.findall(r"^\s*(?:`{3,}|:{3,})\s*\{solution\}", src, re.M))
-        n_eval = len(re.findall(r"\{eval\}`", src))
+        solutions += len(re.findall(r"^[ \t]*(?:`{3,}|:{3,})[ \t]*\{solution\}", src, re.M))
+        # one stored value per distinct expression (jupyterlab-myst looks a role's value up by
+        # its expression, so a number used twice in a cell is stored once)
+        wanted = set(inline.expressions(src))
         stored = cell.get("metadata", {}).get("user_expressions") or []
-        ok = [e for e in stored if (e.get("result") or {}).get("status") == "ok"]
-        if n_eval and len(ok) < n_eval:
-            problems.append(f"markdown cell {k}: {n_eval} {{eval}} role(s), {len(ok)} stored "
-                            "value(s): a reader opening the notebook sees the expression")
+        ok = {e.get("expression") for e in stored
+              if (e.get("result") or {}).get("status") == "ok"}
+        if wanted - ok:
+            problems.append(f"markdown cell {k}: {{eval}} role(s) without a stored value "
+                            f"{sorted(wanted - ok)}: a reader opening the notebook sees the "
+                            "expression")
     return problems, solutions
 
 
@@ -506,7 +522,7 @@ def test_chapter_runs_in_jupyterlab(lab, lab_browser, rel):
             record["answer_wall_s"] = {"median": walls[len(walls) // 2], "max": walls[-1]}
     finally:
         real = [u for u in blocked if not IGNORABLE.search(u)]
-        record.update(blocked=blocked, console_errors=console[:20])
+        record.update(blocked=blocked, console_errors=console[:20], problems=problems)
         (OUT / f"{name}.json").write_text(json.dumps(record, indent=1))
         page.close()
         ctx.close()

@@ -5,7 +5,9 @@ function that calls the library, and a Plotly figure (base traces and a layout) 
 renders
 
 * **with a kernel** (Jupyter): ipywidgets controls over the controls' *whole* range that call
-  ``compute`` live and redraw a Plotly ``FigureWidget``.  The work runs on one background
+  ``compute`` live and redraw a Plotly figure inside an ipywidgets ``Output`` (drawn by
+  JupyterLab's own, offline, Plotly renderer; Plotly's ``FigureWidget`` draws empty axes with
+  plotly 7.2 and anywidget 0.11 in JupyterLab 4, even on its own).  The work runs on one background
   thread per explorer; a control moved while an answer is being computed only replaces the
   *pending* request, so a drag never queues a backlog (superseded requests are dropped), the
   status line says ``computing…`` while it works, and answers already computed (the whole
@@ -21,11 +23,19 @@ The displayed object's MIME bundle holds both renderings: the widget view (prefe
 Jupyter), the default state as a Plotly figure (drawn by JupyterLab's own Plotly renderer,
 offline, when the widget cannot be restored), and the kernel-free HTML (the book's Sphinx
 configuration prefers it, so the static page never shows a control that does nothing).
+
+**When the grid is computed.**  Only the run that stores the static book needs the whole grid:
+``tools/execute.py`` starts its kernel with the environment variable :data:`STATIC_GRID_ENV`
+(``DRILLTUTOR_STATIC_GRID=1``), read in one place (:func:`static_grid_wanted`).  Any other run
+(a reader's kernel in Jupyter, nbval, the JupyterLab test) computes the default state only
+when the explorer is displayed; every other state is computed when a control reaches it, and
+cached.  Its ``text/html`` is then a one-line note instead of the kernel-free figure.
 """
 
 from __future__ import annotations
 
 import itertools
+import os
 import threading
 import time
 from collections import OrderedDict
@@ -38,12 +48,31 @@ import numpy as np
 from .errors import DrilltutorError, ParameterError, ParameterTypeError
 from .plots.kernelfree import Control, KernelFreeFigure, compact
 
-__all__ = ["Slider", "Choice", "Explorer", "Response", "plot_layout", "STATUS_CLASS"]
+__all__ = ["Slider", "Choice", "Explorer", "Response", "plot_layout", "STATUS_CLASS",
+           "STATIC_GRID_ENV", "static_grid_wanted", "TRACE_STYLES", "line_trace",
+           "log_axis"]
+
+#: The one switch of the static grid: ``tools/execute.py`` sets it to ``"1"`` in the kernel it
+#: starts to store the book's notebooks; unset (every other run), an explorer computes its
+#: default state only and the rest on demand.
+STATIC_GRID_ENV = "DRILLTUTOR_STATIC_GRID"
+
+
+def static_grid_wanted() -> bool:
+    """Whether a displayed explorer computes its whole static grid (see the module doc).
+
+    Returns
+    -------
+    bool
+        True when the environment variable :data:`STATIC_GRID_ENV` is ``"1"``.
+    """
+    return os.environ.get(STATIC_GRID_ENV, "") == "1"
 
 #: CSS classes of the live explorer (the JupyterLab browser test looks for them).
 BOX_CLASS = "dt-explorer"
 CONTROL_CLASS = "dt-explorer-control"
 STATUS_CLASS = "dt-explorer-status"
+OFFLINE_CLASS = "dt-explorer-note"  # the text/html of a kernel run (no static grid)
 _FONT = {"size": 16}  # the body text size of the book: read at 1280 and 390 px alike
 _LEGEND_BELOW = {"orientation": "h", "x": 0.0, "xanchor": "left", "y": -0.3, "yanchor": "top"}
 
@@ -72,6 +101,70 @@ def plot_layout(xtitle: str, ytitle: str, **extra: Any) -> dict[str, Any]:
     }
     base.update(**extra)
     return base
+
+
+def log_axis(title: str, **extra: Any) -> dict[str, Any]:
+    """A logarithmic Plotly axis labelled at powers of ten only, in the body text size.
+
+    Plotly labels the minor ticks of a log axis (2, 5 between decades) in a smaller font than
+    the body text; one label per decade keeps every label readable on a phone.
+
+    Parameters
+    ----------
+    title : str
+        Axis title (HTML allowed).
+    **extra
+        Axis entries that replace the defaults (``range``, ``anchor``...).
+
+    Returns
+    -------
+    dict
+        A Plotly axis.
+    """
+    axis: dict[str, Any] = {"title": {"text": title}, "type": "log", "dtick": 1,
+                            "tickfont": dict(_FONT),
+                            "minor": {"ticks": "outside", "ticklen": 4, "showgrid": False}}
+    axis.update(**extra)
+    return axis
+
+
+#: The line styles the explorers share (one look for the same quantity in every chapter).
+TRACE_STYLES: dict[str, dict[str, Any]] = {
+    "bit": {"color": "#d62728", "width": 2},          # the bit speed
+    "table": {"color": "#1f77b4", "width": 1.5},      # the table speed, a trajectory
+    "set point": {"color": "black", "dash": "dot"},   # the desired speed, a reference level
+    "stuck": {"color": "#555", "width": 6},           # the stuck phases of the bit
+}
+
+
+def line_trace(name: str, style: str, *, width: float | None = None,
+               **extra: Any) -> dict[str, Any]:
+    """A Plotly line trace in one of the shared :data:`TRACE_STYLES`.
+
+    Parameters
+    ----------
+    name : str
+        Legend entry (HTML such as ``Ω<sub>0</sub>`` is allowed).
+    style : str
+        A key of :data:`TRACE_STYLES`.
+    width : float or None
+        Line width replacing the style's.
+    **extra
+        Further trace entries (``xaxis="x2"``).
+
+    Returns
+    -------
+    dict
+        ``{"type": "scatter", "mode": "lines", "name": ..., "line": {...}, ...}``.
+    """
+    if style not in TRACE_STYLES:
+        raise ParameterError(f"style must be one of {sorted(TRACE_STYLES)}, got {style!r}")
+    line = dict(TRACE_STYLES[style])
+    if width is not None:
+        line["width"] = _finite("width", width)
+    trace: dict[str, Any] = {"type": "scatter", "mode": "lines", "name": name, "line": line}
+    trace.update(**extra)
+    return trace
 
 
 def _finite(name: str, v: Any) -> float:
@@ -142,9 +235,14 @@ class Slider:
         object.__setattr__(self, "default", float(self.default))
 
     def value(self, v: Any) -> float | int:
-        """``v`` clipped to the range (whole for an integer slider)."""
+        """``v`` clipped to the range (whole for an integer slider; on a step of a linear
+        slider with its own ``step``, the values its live widget reaches)."""
         x = min(max(_finite(self.name, v), self.lo), self.hi)
-        return int(round(x)) if self.integer else x
+        if self.integer:
+            return int(round(x))
+        if self.step and not self.log:
+            x = min(round(self.lo + round((x - self.lo) / self.step) * self.step, 12), self.hi)
+        return x
 
     def kernel_free(self) -> Control:
         """The static control: the grid, starting at the value nearest the default."""
@@ -228,7 +326,9 @@ class Choice:
         """The live dropdown."""
         import ipywidgets as w
 
-        return w.Dropdown(options=list(zip(self.shown(), self.options, strict=True)),
+        # a dropdown shows plain text, never raw markup such as <sub>
+        shown = [_plain(t) for t in self.shown()]
+        return w.Dropdown(options=list(zip(shown, self.options, strict=True)),
                           value=self.default, layout=w.Layout(width="auto"))
 
 
@@ -382,9 +482,20 @@ class Explorer:
             tuple(c.kernel_free() for c in self.controls), frames, self.caption, self.alt)
         return self._static
 
-    def plotly_figure(self) -> dict[str, Any]:
-        """The default state as a Plotly figure dictionary (``data`` and ``layout``)."""
-        frame = self.respond().frame
+    def plotly_figure(self, frame: Mapping[str, Any] | None = None) -> dict[str, Any]:
+        """A state as a Plotly figure dictionary (``data`` and ``layout``).
+
+        Parameters
+        ----------
+        frame : dict or None
+            A frame of :meth:`respond` (``None``: the default state's).
+
+        Returns
+        -------
+        dict
+            ``{"data": [...], "layout": {...}}``: the base traces filled by the frame.
+        """
+        frame = self.respond().frame if frame is None else frame
         data = []
         for k, t in enumerate(self.traces):
             d = dict(t)
@@ -397,13 +508,18 @@ class Explorer:
 
     # ------------------------------------------------------------------ live
     def live(self) -> Any:
-        """The live rendering: an ipywidgets box of controls, a FigureWidget and a status."""
+        """The live rendering: an ipywidgets box of controls, the figure and a status."""
         return _LiveView(self).box
 
     def _repr_mimebundle_(self, include: Any = None, exclude: Any = None) -> dict[str, Any]:
-        static = self.static()
+        if static_grid_wanted():
+            html = self.static()._repr_html_()
+        else:  # a kernel run: the grid is computed on demand, not for a page nobody builds
+            html = (f"<p class='{OFFLINE_CLASS}'>An explorer over "
+                    f"{', '.join(c.name for c in self.controls)}: it runs live with a kernel; "
+                    "the static book stores its precomputed states.</p>")
         bundle: dict[str, Any] = {
-            "text/html": static._repr_html_(),
+            "text/html": html,
             "text/plain": repr(self),
             "application/vnd.plotly.v1+json": self.plotly_figure(),
         }
@@ -435,7 +551,6 @@ class _LiveView:
 
     def __init__(self, explorer: Explorer) -> None:
         import ipywidgets as w
-        import plotly.graph_objects as go
 
         self.ex = explorer
         self.inputs = {c.name: c.widget() for c in explorer.controls}
@@ -445,12 +560,14 @@ class _LiveView:
             row = w.HBox([label, self.inputs[c.name]], layout=w.Layout(width="100%"))
             row.add_class(CONTROL_CLASS)
             rows.append(row)
-        self.fig = go.FigureWidget(explorer.plotly_figure())
         first = explorer.respond()
+        self.out = w.Output(layout=w.Layout(width="100%"))
+        self.figure: dict[str, Any] = {}
+        self._show(first.frame)
         self.summary = w.HTML(first.frame["summary"])
         self.status = w.HTML("ready: move a control (the library answers live)")
         self.status.add_class(STATUS_CLASS)
-        self.box = w.VBox([*rows, self.fig, self.summary, self.status])
+        self.box = w.VBox([*rows, self.out, self.summary, self.status])
         self.box.add_class(BOX_CLASS)
         self.answers = 0
         self._cond = threading.Condition()
@@ -487,17 +604,42 @@ class _LiveView:
                 continue
             self._draw(r)
 
+    def _show(self, frame: Mapping[str, Any]) -> None:
+        """Draw a frame: the Output's one display is replaced (a widget state change, safe
+        from the worker thread; JupyterLab's Plotly renderer draws it)."""
+        self.figure = self.ex.plotly_figure(frame)
+        self.out.outputs = ({"output_type": "display_data", "metadata": {},
+                             "data": {"application/vnd.plotly.v1+json": self.figure,
+                                      "text/plain": frame.get("title", "")}},)
+
     def _draw(self, r: Response) -> None:
         frame = r.frame
-        with self.fig.batch_update():
-            for k, d in enumerate(frame["data"]):
-                if d and k < len(self.fig.data):
-                    self.fig.data[k].update(d)
-            self.fig.layout.title = {"text": frame["title"], "font": {"size": 17}}
+        self._show(frame)
         self.summary.value = frame["summary"]
         self.answers += 1
         how = "from the cache" if r.cached else f"in {r.seconds:.2f} s"
         self.status.value = f"answered {how} (#{self.answers})"
+
+
+_SUB = str.maketrans("0123456789aehijklmnoprstuvx", "₀₁₂₃₄₅₆₇₈₉ₐₑₕᵢⱼₖₗₘₙₒₚᵣₛₜᵤᵥₓ")
+_SUP = str.maketrans("0123456789-+", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺")
+
+
+def _plain(label: str) -> str:
+    """An HTML label as plain text: ``<sub>``/``<sup>`` as Unicode where every character has
+    a sub/superscript form, any other tag dropped, entities decoded."""
+    import html
+    import re
+
+    def script(m: re.Match, table: dict) -> str:
+        inner = m.group(1)
+        out = inner.translate(table)
+        return out if all(a != b or not a.strip() for a, b in zip(inner, out, strict=True)) \
+            else inner
+
+    label = re.sub(r"<sub>(.*?)</sub>", lambda m: script(m, _SUB), label)
+    label = re.sub(r"<sup>(.*?)</sup>", lambda m: script(m, _SUP), label)
+    return html.unescape(re.sub(r"<[^>]+>", "", label))
 
 
 def _one_line(exc: BaseException) -> str:
