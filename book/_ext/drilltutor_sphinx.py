@@ -9,7 +9,8 @@
 * ``drilltutor-live.js`` disables the live-only ipywidgets controls in the static book.
 * Every figure gets its phone rendering: a PNG output whose metadata carries
   ``drilltutor-phone`` (:mod:`drilltutor.plots._phone`) gains a second image node next to
-  the desktop one, and ``drilltutor.css`` shows one of the two by the width of the screen.
+  the desktop one; the page writes the pair as one ``<picture>`` whose ``<source>`` is the
+  phone image below 540 px, so a reader downloads the one image that fits the screen.
 * Numbers in the prose are jupyterlab-myst inline expressions ``{eval}`expr```: the result
   stored in the Markdown cell's ``user_expressions`` (``tools/execute.py``) replaces each one
   before MyST parses the page; a missing or failed one is a build warning (an error under -W).
@@ -25,6 +26,7 @@ from __future__ import annotations
 import binascii
 import hashlib
 import json
+import re
 from pathlib import Path
 
 from docutils import nodes
@@ -80,6 +82,28 @@ def _add_phone_images(app, doctree):
         img.parent.insert(img.parent.index(img) + 1, twin)
 
 
+#: the desktop image and its phone twin, as Sphinx writes the two image nodes
+_IMAGE_PAIR = re.compile(
+    r'<img (?P<pre>[^>]*?)class="(?P<cls>[^"]*\bdt-desktop\b[^"]*)"(?P<post>[^>]*?)\s*/?>\s*'
+    r'<img [^>]*?class="[^"]*\bdt-phone\b[^"]*"[^>]*?src="(?P<phone>[^"]+)"[^>]*?/?>')
+PHONE_MEDIA = "(max-width: 540px)"  # drilltutor.css switches the layout at the same width
+
+
+def _picture(m: re.Match) -> str:
+    cls = " ".join(c for c in m["cls"].split() if c != "dt-desktop")
+    cls_attr = f'class="{cls}" ' if cls else ""
+    return (f'<picture class="dt-picture"><source media="{PHONE_MEDIA}" srcset="{m["phone"]}" />'
+            f'<img {m["pre"]}{cls_attr}{m["post"].strip()} /></picture>')
+
+
+def _one_image_per_screen(app, pagename, templatename, context, doctree):
+    """Each figure's two renderings become one ``<picture>``: the browser fetches one image
+    (the phone one below 540 px), where two ``<img>`` hidden by CSS are both downloaded."""
+    body = context.get("body")
+    if body and "dt-phone" in body:
+        context["body"] = _IMAGE_PAIR.sub(_picture, body)
+
+
 def _dedupe_scripts(app, pagename, templatename, context, doctree):
     scripts = context.get("script_files")
     if not scripts:
@@ -132,6 +156,13 @@ class ParameterTable(SphinxDirective):
         if name not in makers:
             raise self.error(f"drilltutor-table: unknown table {name!r}; one of {sorted(makers)}")
         head, *body = makers[name]()
+        if name != "notation":
+            # a parameter is shown by its symbol (the library's rows name it, e.g. "alpha1");
+            # the normalised g and h carry the tilde of the paper's Table III
+            symbol = dict(tables.SYMBOLS)
+            if name == "normalized":
+                symbol.update(g=r"$\tilde g$", h=r"$\tilde h$")
+            body = [[symbol.get(str(row[0]), row[0]), *row[1:]] for row in body]
         table = nodes.table(classes=["dt-param-table"])
         group = nodes.tgroup(cols=len(head))
         table += group
@@ -207,5 +238,6 @@ def setup(app):
     # before Sphinx's image collector (priority 500), which then copies the phone images too
     app.connect("doctree-read", _add_phone_images, priority=400)
     app.connect("html-page-context", _plotly_where_needed, priority=500)
+    app.connect("html-page-context", _one_image_per_screen, priority=600)
     app.connect("html-page-context", _dedupe_scripts, priority=1000)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

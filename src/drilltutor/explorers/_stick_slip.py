@@ -28,7 +28,7 @@ def _summary(r, stats) -> str:
 
 def stick_slip_explorer(
     *,
-    omega0: tuple[float, ...] = (3.0, 5.0, 10.0, 20.0),
+    omega0: tuple[float, ...] = (5.0, 10.0, 20.0),
     kp: tuple[float, ...] = (5e-4, 1e-3),
     ki: tuple[float, ...] = (5.0, 10.0),
     amplitude: tuple[float, ...] = (0.1, 1.0),
