@@ -137,10 +137,12 @@ def _cell_text(value: object) -> str:
 
 
 class ParameterTable(SphinxDirective):
-    """``{drilltutor-table} notation``: a table built from drilltutor.tables at build time."""
+    """``{drilltutor-table} notation``: a table built from drilltutor.tables at build time
+    (option ``:caption:``, typeset like the text)."""
 
     required_arguments = 1
     has_content = False
+    option_spec = {"caption": str}
 
     def run(self):
         from drilltutor import tables
@@ -164,6 +166,10 @@ class ParameterTable(SphinxDirective):
                 symbol.update(g=r"$\tilde g$", h=r"$\tilde h$")
             body = [[symbol.get(str(row[0]), row[0]), *row[1:]] for row in body]
         table = nodes.table(classes=["dt-param-table"])
+        if "caption" in self.options:
+            title, messages = self.state.inline_text(self.options["caption"], self.lineno)
+            table += nodes.title("", "", *title)
+            table += messages
         group = nodes.tgroup(cols=len(head))
         table += group
         for _ in head:
