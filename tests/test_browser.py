@@ -380,6 +380,13 @@ def _drive_kernel_free(page) -> list[str]:
         fig.scroll_into_view_if_needed()
         inputs = fig.locator("input[type=range], select")
         for j in range(inputs.count()):
+            n = inputs.nth(j).evaluate(
+                "e => e.tagName === 'SELECT' ? e.options.length : +e.max - +e.min + 1")
+            if n < 2:  # a slider over one precomputed value: moving it does nothing
+                name = inputs.nth(j).evaluate("e => e.id")
+                problems.append(f"kernel-free figure {i}: control {j} ({name}) has a single "
+                                "value: an inert control")
+                continue
             draws, walls = [], []
             for _ in range(3):
                 before = _plot_data(fig)
@@ -507,7 +514,9 @@ def test_page_reads_well(site, browser, doc, size):
         problems += _drive_kernel_free(page)
 
     SHOTS.mkdir(parents=True, exist_ok=True)
-    page.screenshot(path=str(SHOTS / f"{doc.replace('/', '_')}-{size}.png"), full_page=True)
+    # a full-page shot of a long chapter took over 30 s on the loaded 2-core machine
+    page.screenshot(path=str(SHOTS / f"{doc.replace('/', '_')}-{size}.png"), full_page=True,
+                    timeout=180000)
     page.close()
     if external:
         problems.append(f"requested outside resources: {external[:3]}")
