@@ -55,3 +55,15 @@ def test_widgets_is_the_explorer_face():
     assert widgets.Explorer is explorer.Explorer and widgets.Slider is explorer.Slider
     assert widgets.KernelFreeFigure is KernelFreeFigure
     assert not [n for n in dir(widgets) if n.startswith(("explore_", "interactive"))]
+
+
+def test_a_single_value_control_is_shown_fixed_not_as_an_inert_control():
+    c = [Control("N", "N", (5,), fmt="{:d}"), Control("a", "a", (1.0, 2.0)),
+         Control("m", "method", ("stick",), kind="select")]
+    kf = build(c, lambda N, a, m: {"data": [{"y": [a]}], "title": f"{N}{a}{m}"},
+               [{"type": "scatter"}], {})
+    html, spec = _spec(kf)
+    assert html.count('type="range"') == 1 and "<select" not in html
+    # the page script still builds its frame key from every control, the fixed ones included
+    assert html.count('type="hidden"') == 2 and set(spec["frames"]) == {"0,0,0", "0,1,0"}
+    assert "dt-kf-fixed" in html and ">5</output>" in html and ">stick</output>" in html

@@ -164,6 +164,11 @@ class KernelFreeFigure:
         for k, c in enumerate(self.controls):
             cid = f"{self.ident}-c{k}"
             label = f'<label for="{cid}">{c.label}</label>'
+            if len(c.values) == 1:  # one precomputed value: a fixed value, never an inert control
+                out.append(f'<div class="dt-kf-control dt-kf-fixed"><span>{c.label}</span>'
+                           f'<input type="hidden" id="{cid}" data-k="{k}" value="0">'
+                           f'<output>{html.escape(c.shown()[0])}</output></div>')
+                continue
             if c.kind == "slider":
                 widget = (f'<input type="range" id="{cid}" data-k="{k}" min="0" '
                           f'max="{len(c.values) - 1}" step="1" value="{c.default}">'
