@@ -55,3 +55,14 @@ def test_table_from_columns_and_bad_rows():
 
 def test_no_markdown_table_builder_left():
     assert not hasattr(tables, "markdown")  # tables are HTML, never Markdown by concatenation
+
+
+def test_typeset_turns_the_library_plain_names_into_math_and_leaves_math_alone():
+    from drilltutor.tables import typeset
+
+    assert typeset("max |z1 - Omega0| = 15.7; eps_P bounds |z1~| only") == (
+        r"$\max|z_1 - \Omega_0|$ = 15.7; $\varepsilon_P$ bounds $|\tilde z_1|$ only")
+    assert typeset("2 mu_max at kp = 1e-3, bounds ||X~||_H") == (
+        r"$2\mu_{max}$ at $k_p$ = 1e-3, bounds $\|\tilde X\|_{\mathcal H}$")
+    assert typeset(r"$\Omega_0$ stays; the skill, kind and nuance stay") == (
+        r"$\Omega_0$ stays; the skill, kind and nuance stay")

@@ -33,6 +33,7 @@ __all__ = [
     "Table",
     "table",
     "SYMBOLS",
+    "typeset",
 ]
 
 _LUMPED_MEANING = {
@@ -366,3 +367,67 @@ def table(rows: Sequence[Sequence[object]] | Mapping[str, Sequence[object]], *,
         if len(r) != len(data[0]):
             raise ParameterError(f"row {k} has {len(r)} cells, the header has {len(data[0])}")
     return Table(tuple(data), caption, label)
+
+
+# The library's plain-text names (CLI and JSON text keep them) and their typeset form on a page;
+# longest first, so that "max |z1 - Omega0|" is one formula, not three.
+_TYPESET = (
+    (r"\|\|X~\|\|_H", r"\|\tilde X\|_{\mathcal H}"),
+    (r"max ?\|z1 - Omega0\|", r"\max|z_1 - \Omega_0|"),
+    (r"\|z1 - Omega0\|", r"|z_1 - \Omega_0|"),
+    (r"\|z1~\|", r"|\tilde z_1|"),
+    (r"Gamma_x\(mu\)", r"\Gamma_x(\mu)"),
+    (r"\b2 mu_max\b", r"2\mu_{max}"),
+    (r"\bmu_max\b", r"\mu_{max}"),
+    (r"\bmu\((\d+)\)", r"\mu(\1)"),
+    (r"\beps_P\b", r"\varepsilon_P"),
+    (r"\beps_1\b", r"\varepsilon_1"),
+    (r"\btau0\b", r"\tau_0"),
+    (r"\bOmega0\*", r"\Omega_0^*"),
+    (r"\bOmega0\b", r"\Omega_0"),
+    (r"\bX_bound\b", r"X_{bound}"),
+    (r"\bgamma_t\b", r"\gamma_t"),
+    (r"\blambda_r\b", r"\lambda_r"),
+    (r"\bkp\b", r"k_p"),
+    (r"\bki\b", r"k_i"),
+    (r"\bnu\b", r"\nu"),
+    (r"\bz([12])\b", r"z_\1"),
+    (r"\bN(?= = \d)", r"N"),
+)
+_TYPESET_RE = re.compile("|".join(f"(?:{pat})" for pat, _ in _TYPESET))
+_MATH_SPAN = re.compile(r"(\$[^$]+\$)")
+
+
+def _typeset_one(m: re.Match[str]) -> str:
+    text = m.group(0)
+    for pat, tex in _TYPESET:
+        hit = re.fullmatch(pat, text)
+        if hit:
+            for k, group in enumerate(hit.groups(), start=1):  # TeX has backslashes: no expand()
+                tex = tex.replace(f"\\{k}", group)
+            return f"${tex}$"
+    return text
+
+
+def typeset(text: object) -> str:
+    """A library text with its plain-text names typeset as inline math for a page.
+
+    The library's result texts (reasons, methods, notes) keep plain names such as ``Omega0``,
+    ``mu_max``, ``eps_P`` or ``||X~||_H`` because the command line and JSON show them; a page
+    shows ``$\\Omega_0$``, ``$\\mu_{max}$``, ``$\\varepsilon_P$``,
+    ``$\\|\\tilde X\\|_{\\mathcal H}$``.
+    Text already inside ``$...$`` is left alone.
+
+    Parameters
+    ----------
+    text : object
+        The text (``str(text)`` is used).
+
+    Returns
+    -------
+    str
+        The text with every known name as MyST inline math.
+    """
+    parts = _MATH_SPAN.split(str(text))
+    return "".join(p if p.startswith("$") and p.endswith("$") and len(p) > 1
+                   else _TYPESET_RE.sub(_typeset_one, p) for p in parts)
