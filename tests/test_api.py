@@ -77,7 +77,8 @@ def test_reexports_are_explicit():
                 assert a.asname == a.name, f"use 'from .{node.module} import {a.name} as {a.name}'"
 
 
-FOUNDATION = {"errors", "limits", "operating", "paper", "parallel", "parameters", "validate"}
+FOUNDATION = {"_startup", "errors", "limits", "operating", "paper", "parallel", "parameters",
+              "validate"}
 
 
 def test_import_drilltutor_loads_only_the_foundation():

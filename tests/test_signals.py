@@ -113,3 +113,102 @@ def test_sigterm_of_a_computing_simulation(tmp_path):
     _, err = proc.communicate(timeout=WAIT)
     assert proc.returncode == 143, err
     assert err.strip().splitlines() == ["drilltutor simulate: terminated"]
+
+
+# --------------------------------------------------------------------- start-up (imports)
+#: A ``sitecustomize`` that blocks the first import of one module until a signal arrives,
+#: after leaving a marker: the signal lands inside that import whatever the machine's speed.
+_BLOCKER = '''
+import os, sys, time
+
+class _Block:
+    def find_spec(self, name, path=None, target=None):
+        if name == os.environ.get("DT_BLOCK_IMPORT"):
+            open(os.environ["DT_BLOCK_MARKER"], "w").close()
+            t = time.monotonic()
+            while time.monotonic() - t < 600:
+                time.sleep(0.01)
+        return None
+
+sys.meta_path.insert(0, _Block())
+'''
+
+
+def signal_during_import(tmp_path: Path, module: str, argv: list[str], sig: int,
+                         launcher: list[str] | None = None) -> tuple[int, str, str]:
+    """Run ``drilltutor argv``; once it is inside the import of ``module`` (its marker), send
+    ``sig``; returns the exit code, stdout and stderr."""
+    (tmp_path / "sitecustomize.py").write_text(_BLOCKER)
+    marker = tmp_path / "importing"
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), *sys.path]),
+               DT_BLOCK_IMPORT=module, DT_BLOCK_MARKER=str(marker))
+    launcher = launcher or [sys.executable, "-m", "drilltutor"]
+    proc = subprocess.Popen([*launcher, *argv], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        _wait_for(lambda: marker.exists() or proc.poll() is not None, f"the import of {module}")
+        assert proc.poll() is None, proc.communicate()
+        proc.send_signal(sig)
+        out, err = proc.communicate(timeout=WAIT)
+    finally:
+        if proc.poll() is None:  # pragma: no cover - only on a failed assertion
+            proc.kill()
+    return proc.returncode, out, err
+
+
+@pytest.mark.parametrize(("module", "sig", "code", "line"), [
+    # the package's own first imports (numpy), before the command line's handler exists
+    ("numpy", signal.SIGINT, 130, "drilltutor: interrupted"),
+    ("numpy", signal.SIGTERM, 143, "drilltutor: terminated"),
+    # the command line's modules, imported before main() starts
+    ("argparse", signal.SIGINT, 130, "drilltutor: interrupted"),
+    # the solver, imported by the subcommand (inside main's handler)
+    ("cvxpy", signal.SIGINT, 130, "drilltutor stability: interrupted"),
+    ("cvxpy", signal.SIGTERM, 143, "drilltutor stability: terminated"),
+])
+def test_a_signal_during_the_imports_ends_the_run(tmp_path, module, sig, code, line):
+    got, out, err = signal_during_import(tmp_path, module, ["stability", "--N", "0"], sig)
+    assert got == code, err
+    assert err.strip().splitlines() == [line]
+    assert out == ""
+
+
+def test_a_signal_during_the_imports_of_the_console_script(tmp_path):
+    script = Path(sys.executable).with_name("drilltutor")
+    if not script.exists():
+        pytest.skip("no console script next to this interpreter")
+    got, out, err = signal_during_import(tmp_path, "numpy", ["params"], signal.SIGINT,
+                                         launcher=[sys.executable, str(script)])
+    assert (got, err.strip().splitlines(), out) == (130, ["drilltutor: interrupted"], "")
+
+
+def test_a_library_import_keeps_python_s_ctrl_c(tmp_path):
+    """Outside the command line (a notebook, a script) Ctrl-C during ``import drilltutor``
+    stays a KeyboardInterrupt the caller can catch."""
+    (tmp_path / "sitecustomize.py").write_text(_BLOCKER)
+    marker = tmp_path / "importing"
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(tmp_path), *sys.path]),
+               DT_BLOCK_IMPORT="numpy", DT_BLOCK_MARKER=str(marker))
+    code = "try:\n import drilltutor\nexcept KeyboardInterrupt:\n print('caught')\n"
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=env)
+    _wait_for(lambda: marker.exists() or proc.poll() is not None, "the import of numpy")
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=WAIT)
+    assert (proc.returncode, out.strip()) == (0, "caught"), err
+
+
+@pytest.mark.parametrize("argv", [["-m", "drilltutor", "x"], ["/v/bin/drilltutor", "x"],
+                                  ["-X", "importtime", "-m", "drilltutor"], ["-mdrilltutor"]])
+def test_launched_as_cli(argv):
+    from drilltutor._startup import launched_as_cli
+
+    assert launched_as_cli(["python", *argv])
+
+
+@pytest.mark.parametrize("argv", [["-c", "import drilltutor"], ["-m", "pytest"], ["nb.py"],
+                                  ["-m", "ipykernel_launcher"], []])
+def test_not_launched_as_cli(argv):
+    from drilltutor._startup import launched_as_cli
+
+    assert not launched_as_cli(["python", *argv])

@@ -34,10 +34,14 @@ plot needs them.  The one list of the public names is the type stub ``__init__.p
 
 from __future__ import annotations
 
-import ast
-import importlib
-from pathlib import Path
-from typing import Any
+from . import _startup  # first: Ctrl-C while the command line imports exits with 130
+
+_startup.install()
+
+import ast  # noqa: E402
+import importlib  # noqa: E402
+from pathlib import Path  # noqa: E402
+from typing import Any  # noqa: E402
 
 __version__ = "0.1.0"
 

@@ -17,6 +17,8 @@ import sys
 from collections.abc import Sequence
 from typing import NoReturn
 
+from .. import _startup
+
 __all__ = ["main", "build_parser", "join_negative_values", "EXIT_ERROR", "EXIT_INTERRUPTED",
            "EXIT_TERMINATED", "Terminated"]
 
@@ -181,8 +183,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = join_negative_values(list(sys.argv[1:] if argv is None else argv))
     debug = "--debug" in argv
     command = next((a for a in argv if not a.startswith("-")), "")
-    previous = _install_sigterm()
+    previous = None
     try:
+        # from here on Ctrl-C and SIGTERM unwind through the handlers below (the start-up
+        # handler of drilltutor._startup exits at once: it covers the imports before this)
+        previous = _install_sigterm()
+        _startup.release()
         parser = build_parser()
         try:
             args = parser.parse_args(argv)
