@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import multiprocessing as mp
+import os
 import time
 from concurrent.futures import ProcessPoolExecutor
 
@@ -32,6 +33,7 @@ def main() -> None:
     ap.add_argument("--workers", type=int, default=2)
     args, _ = ap.parse_known_args()  # run_all.py passes every script the same flags
     opts = AnalyzeOptions(N=args.N, bound=args.bound)
+    load0 = os.getloadavg()[0]
     rows = []
     try:
         import distributed
@@ -66,7 +68,8 @@ def main() -> None:
             client.close()
             cluster.close()
     print(f"analyze per rig: N={args.N}, bound={args.bound}, {args.points} set points, "
-          f"{args.workers} workers")
+          f"{args.workers} workers; {os.cpu_count()} cores, load average (1 min) "
+          f"{load0:.1f} at the start, {os.getloadavg()[0]:.1f} at the end")
     print(f"{'rig':8} {'points':>6} {'serial s':>9} {'pool s':>8} {'= serial':>8} "
           f"{'dask s':>8} {'= serial':>8}")
     for r in rows:

@@ -11,7 +11,8 @@ other parameters at their defaults (required ones at a valid value).  An outcome
   own, so that a loaded machine does not change the outcome).
 
 Run ``python tests/bad_calls.py`` for the table of counts per class (``--list`` lists the
-leaks); ``tests/test_meta_refusals.py`` asserts that nothing leaks or hangs.
+leaks and timeouts as they happen); ``tests/test_meta_refusals.py`` asserts that nothing
+leaks or hangs.
 """
 
 from __future__ import annotations
@@ -145,17 +146,18 @@ def main(argv: list[str]) -> int:
     import contextlib
     import io
 
+    rows = []
     with contextlib.redirect_stderr(io.StringIO()):  # progress bars
-        rows = classify()
+        warm_up()
+        for label, fn, kw, _ in cases():
+            rows.append((label, *run_case(fn, kw)))
+            if "--list" in argv and (rows[-1][1].startswith("leak") or rows[-1][1] == "timeout"):
+                print(f"  {rows[-1][1]:<28} {rows[-1][2]:6.2f}s  {label}", flush=True)
     counts = Counter(o for _, o, _ in rows)
     print(f"{'outcome':<32} {'calls':>6}")
     for k, v in sorted(counts.items(), key=lambda kv: -kv[1]):
         print(f"{k:<32} {v:>6}")
     print(f"{'total':<32} {len(rows):>6}")
-    if "--list" in argv:
-        for label, o, s in rows:
-            if o.startswith("leak") or o == "timeout":
-                print(f"  {o:<28} {s:6.2f}s  {label}")
     return 0
 
 

@@ -151,7 +151,52 @@ def _rows() -> list[Row]:
         Row(("bound", "--N", "1", "--ki", "-1e-3"), ERR, "ki", subprocess=True),
         Row(("stability-map", "--N", "30", "--grid", "60"), ERR, "N", subprocess=True),
     ]
-    return rows + _rig_rows()
+    return rows + _magnitude_rows(base) + _rig_rows()
+
+
+#: Every real-valued flag of every command (issue 20: any magnitude refused by the flag's name).
+ALL_REAL_FLAGS = {
+    "params": ("--kp", "--omega0"),
+    "simulate": ("--omega0", "--kp", "--ki", "--amplitude", "--t-end", "--dt"),
+    "stability": ("--kp", "--ki", "--mu"),
+    "decay-rate": ("--kp", "--ki", "--tol"),
+    "spectrum": ("--kp", "--ki", "--im-max"),
+    "bound": ("--omega0", "--kp", "--ki", "--tau0", "--t-min", "--t-max"),
+    "hopf": ("--kp", "--ki"),
+    "stability-map": ("--kp-max", "--ki-max", "--mu"),
+    "analyze": ("--t-end",),
+}
+
+
+def _magnitude_rows(base: dict) -> list[Row]:
+    """Issue 20: 1e308, -1e308, inf, nan and the subnormal 1e-320 at every real flag: one
+    line that names the flag (never the solver's "NaN or Inf", never an OverflowError)."""
+    base = dict(base, analyze=("paper", "--omega0", "5", "--N", "0", "--bound", "none"))
+    rows = []
+    for cmd, flags in ALL_REAL_FLAGS.items():
+        for flag in flags:
+            for bad in ("1e308", "-1e308", "inf", "-inf", "nan", "1e-320", "-1e-320"):
+                rows.append(Row((cmd, *base[cmd], flag, bad), ERR,
+                                "argument " + flag.lstrip("-").replace("-", "")))
+    for bad in ("1e308", "-1e308", "inf", "nan", "1e-320", "0"):
+        rows.append(Row(("decay-rate", "--N", "0", "--cap", bad), ERR, "cap"))
+    for bad in ("1e308", "1e-320", "nan", "0"):
+        rows.append(Row(("analyze", "paper", "--omega0", bad), ERR, "omega0"))
+    rows += [
+        # --rig on the older commands: its parameters; a bad rig, a conflicting flag
+        Row(("params", "--rig", "deep"), OK),
+        Row(("spectrum", "--rig", "shallow"), OK),
+        Row(("params", "--rig", "no-such-rig"), ERR, "shipped rig"),
+        Row(("stability", "--N", "0", "--rig", "/nonexistent/rig.toml"), ERR, "rig file"),
+        Row(("params", "--rig", "deep", "--convention", "paper"), ERR, "convention"),
+        Row(("stability-map", "--N", "0", "--grid", "2", "--rig", "deep", "--convention",
+             "consistent"), ERR, "convention"),
+        # --scheduler beside --workers on every sweep
+        Row(("reproduce", "/tmp/x", "--workers", "2", "--scheduler", "tcp://x:1"), ERR,
+            "scheduler"),
+        Row(("reproduce", "/tmp/x", "--workers", "0"), ERR, "workers"),
+    ]
+    return rows
 
 
 def _rig_file(name: str, edit) -> str:
@@ -419,6 +464,37 @@ def test_every_error_is_one_line(monkeypatch, capsys, exc):
     # --debug shows the traceback instead
     with pytest.raises(type(exc)):
         cli.main(["--debug", "params"])
+
+
+@pytest.mark.parametrize("fails", [True, False])
+def test_no_runtime_warning_line_before_an_error(monkeypatch, capsys, fails):
+    """A RuntimeWarning (numpy's overflow ...) raised before an error is not printed: the
+    error's one line only; after a result each distinct warning is one line."""
+    import warnings
+
+    from drilltutor import cli
+
+    def warns(args):
+        with np.errstate(over="warn"):
+            np.float64(1e308) * 10  # a real RuntimeWarning, twice
+            np.float64(1e308) * 10
+        warnings.warn("overflow encountered", RuntimeWarning, stacklevel=1)
+        if fails:
+            raise ValueError("kp must be in [0, 1000], got 1e+308")
+        return {"x": 1.0}
+
+    parser = cli.build_parser()
+    monkeypatch.setattr(cli, "build_parser", lambda: parser)
+    parser._subparsers._group_actions[0].choices["params"].set_defaults(func=warns)
+    code = cli.main(["params"])
+    lines = [line for line in capsys.readouterr().err.splitlines() if line.strip()]
+    if fails:
+        assert code == 2 and lines == ["drilltutor params: error: kp must be in [0, 1000], "
+                                       "got 1e+308"]
+    else:
+        assert code == 0 and lines == ["drilltutor params: warning: overflow encountered "
+                                       "in scalar multiply",
+                                       "drilltutor params: warning: overflow encountered"]
 
 
 def test_help_and_params_do_not_import_heavy_modules():

@@ -39,7 +39,7 @@ def test_negative_kp_is_refused(capsys):
     # a negative kp used to print a negative mu_max while every other command refused it
     assert main(["params", "--kp", "-1"]) == 2
     err = capsys.readouterr().err
-    assert err.strip() == "drilltutor params: error: --kp must be >= 0, got -1"
+    assert err.count("\n") == 1 and "argument --kp: must be a number in [0, 1000]" in err
 
 
 def test_params_reports_delay_robustness(capsys):

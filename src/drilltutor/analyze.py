@@ -371,7 +371,7 @@ def parse_grid(spec: str) -> tuple[float, ...]:
     Returns
     -------
     tuple of float
-        Speeds in (0, 100] rad/s.
+        Speeds in [0.01, 100] rad/s.
     """
     if not isinstance(spec, str):
         raise ParameterTypeError(f"omega0 must be text like 2:12:3, got "
@@ -387,7 +387,7 @@ def parse_grid(spec: str) -> tuple[float, ...]:
         raise ParameterError(f"omega0 must be A:B:n (n speeds from A to B rad/s) or "
                                       f"a comma list, got {spec!r}") from None
     for x in values:
-        validate.in_range("omega0", x, 0.0, 100.0, lo_open=True)
+        validate.in_range("omega0", x, 0.01, 100.0)
     if count is None:
         return tuple(values)
     count = validate.integer("omega0 count n", count, 1, 200)
@@ -396,6 +396,47 @@ def parse_grid(spec: str) -> tuple[float, ...]:
     if not values[0] < values[1]:
         raise ParameterError(f"omega0 A:B:n needs A < B, got {spec!r}")
     return tuple(float(x) for x in np.linspace(values[0], values[1], count))
+
+
+#: Solves estimated for one summary (the decay-rate bisection and the mu = 0 check) and one
+#: set point's bound (``"stick"``: the optimal tau0 search; ``"best"``: stick and nested).
+_SUMMARY_SOLVES, _BOUND_SOLVES = 31, {"best": 60, "stick": 28, "none": 0}
+
+
+def check_work(rig: Rig, n_points: int, opts: AnalyzeOptions, limits=None) -> None:
+    """Refuse, before any work, an analysis whose estimate exceeds the limits.
+
+    The estimate is the sum of its parts: the summary's Theorem 1 solves and critical speed,
+    and per set point the bound's Theorem 2 solves and the simulator's own estimate of its
+    run (at the longest default horizon, 4000 s, unless ``t_end`` is given).
+
+    Parameters
+    ----------
+    rig : Rig
+        The drill string.
+    n_points : int
+        Set points.
+    opts : AnalyzeOptions
+        The settings.
+    limits : drilltutor.limits.Limits or None
+        The limits (default the package's).
+    """
+    from .hopf import HOPF_SECONDS
+    from .limits import check
+    from .lmi import lmi_estimate
+    from .models import Filippov, SaveAt, TorsionalModel
+    from .models._simulate import estimate
+
+    m1, t1 = lmi_estimate(2 * opts.N + 6)
+    m2, t2 = lmi_estimate(2 * opts.N + 8)
+    t_end = 4000.0 if opts.t_end is None else opts.t_end
+    m_sim, t_sim = estimate(TorsionalModel(rig.params), Filippov(opts.cells), t_end,
+                            SaveAt(), 1)
+    seconds = (_SUMMARY_SOLVES * t1 + HOPF_SECONDS
+               + n_points * (_BOUND_SOLVES[opts.bound] * t2 + t_sim))
+    check(f"analyze {rig.name} ({n_points} set points, N = {opts.N}, bound = {opts.bound})",
+          memory_bytes=max(m1, m2, m_sim), seconds=seconds, limits=limits,
+          hint="use fewer set points, a lower N, --bound stick or none, or a shorter t_end")
 
 
 def analyze(rig: Rig | str, omega0s=None, *, executor: Executor | None = None,
@@ -407,7 +448,7 @@ def analyze(rig: Rig | str, omega0s=None, *, executor: Executor | None = None,
     rig : Rig or str
         A :class:`~drilltutor.rig.Rig`, a rig file's path or a shipped rig's name.
     omega0s : sequence of float or None
-        Set points [rad/s], each in (0, 100]; ``None``: the rig's default grid.
+        Set points [rad/s], each in [0.01, 100]; ``None``: the rig's default grid.
     executor : concurrent.futures.Executor or None
         Run the jobs (one per set point plus one) on a process pool or a dask client's
         ``get_executor()``; the results equal a serial run's.
@@ -429,7 +470,8 @@ def analyze(rig: Rig | str, omega0s=None, *, executor: Executor | None = None,
     speeds = rig.set_points() if omega0s is None else tuple(omega0s)
     if not 1 <= len(speeds) <= 200:
         raise ParameterError(f"give 1 to 200 set points, got {len(speeds)}")
-    speeds = tuple(validate.in_range("omega0", w, 0.0, 100.0, lo_open=True) for w in speeds)
+    speeds = tuple(validate.in_range("omega0", w, 0.01, 100.0) for w in speeds)
+    check_work(rig, len(speeds), opts)
     jobs = [("summary", rig, None, opts)] + [("point", rig, w, opts) for w in speeds]
     out = map_jobs(_job, jobs, executor=executor, progress=progress,
                    desc=f"analyze {rig.name}")

@@ -221,7 +221,14 @@ def bode_models(
         Keys ``"DPM"``, ``"LPM"``, ``"LPM2"``.
     """
     p = as_normalized(params)
-    w = np.logspace(-2, 2, 20001) if omega is None else np.asarray(omega, dtype=float)
+    if omega is None:
+        w = np.logspace(-2, 2, 20001)
+    else:
+        from . import validate
+
+        w = validate.real_array("omega", omega).ravel()
+        if not 1 <= w.size <= 10**6:
+            raise ParameterError(f"omega must have between 1 and 1e6 frequencies, got {w.size}")
     return {
         "DPM": bode(lambda s: H_DPM(s, p), w, "H_DPM"),
         "LPM": bode(lambda s: H_LPM(s, lp), w, "H_LPM"),

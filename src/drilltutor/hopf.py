@@ -32,6 +32,7 @@ from numpy.typing import NDArray
 from . import validate as _v
 from .errors import ParameterError
 from .friction import FrictionLaw
+from .limits import Limits, check_sweep
 from .operating import OperatingPoint
 from .parallel import map_jobs
 from .parameters import FrictionParameters, NormalizedParameters, as_normalized
@@ -202,6 +203,11 @@ class CriticalMap:
     status: NDArray[np.str_]
 
 
+#: Estimated CPU time of one :func:`critical_omega0` [s] (0.36-1.05 s measured on the
+#: paper's string at four gain pairs): the per-cell estimate of :func:`critical_map`.
+HOPF_SECONDS = 1.0
+
+
 def _critical_job(job: tuple) -> tuple[float, float, str]:
     """One cell of :func:`critical_map` (module level: picklable for a process pool)."""
     params, kp, ki = job
@@ -216,6 +222,7 @@ def critical_map(
     params: NormalizedParameters | None = None,
     executor: Executor | None = None,
     progress: bool = True,
+    limits: Limits | None = None,
 ) -> CriticalMap:
     """:func:`critical_omega0` over the ``kp x ki`` grid, via :func:`drilltutor.parallel.map_jobs`.
 
@@ -229,6 +236,9 @@ def critical_map(
         ``None`` (serial) or any ``concurrent.futures.Executor``.
     progress
         Show a progress bar.
+    limits
+        The work limits the whole map is checked against before its first cell
+        (:data:`HOPF_SECONDS` per cell; default :data:`drilltutor.limits.DEFAULT_LIMITS`).
 
     Returns
     -------
@@ -239,6 +249,9 @@ def critical_map(
     ki_arr = _v.real_array("kis", kis).ravel()
     if kp_arr.size == 0 or ki_arr.size == 0 or kp_arr.size * ki_arr.size > 10_000:
         raise ParameterError("kps x kis must have between 1 and 10000 cells")
+    check_sweep(f"critical_map ({kp_arr.size} x {ki_arr.size} cells)",
+                kp_arr.size * ki_arr.size, seconds_each=HOPF_SECONDS, limits=limits,
+                hint="use fewer gains (or pass larger drilltutor.limits.Limits)")
     jobs = [(p, float(a), float(b)) for a in kp_arr for b in ki_arr]
     out = map_jobs(_critical_job, jobs, executor=executor, progress=progress, desc="Omega0*")
     shape = (kp_arr.size, ki_arr.size)

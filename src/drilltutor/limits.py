@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from . import validate
 from .errors import ResourceLimitError
 
-__all__ = ["Limits", "DEFAULT_LIMITS", "check", "as_limits"]
+__all__ = ["Limits", "DEFAULT_LIMITS", "check", "as_limits", "check_sweep"]
 
 
 @dataclass(frozen=True)
@@ -121,3 +121,37 @@ def check(
             f"{what} would take about {_seconds(seconds)}, "
             f"over the limit of {_seconds(lim.seconds)}{tail}"
         )
+
+
+def check_sweep(
+    what: str,
+    count: int,
+    *,
+    seconds_each: float,
+    memory_bytes: float = 0.0,
+    limits: Limits | None = None,
+    hint: str = "",
+) -> None:
+    """Refuse a sweep of ``count`` jobs as a whole, before its first job.
+
+    A sweep's jobs run one after the other in a process (or a few at a time on workers: the
+    estimate is the serial time, the limit a budget of work, not of waiting), so its time is
+    the sum of its jobs' and its memory the largest job's.
+
+    Parameters
+    ----------
+    what
+        The sweep, e.g. ``"critical_map (20 x 30 cells)"``.
+    count
+        Its jobs.
+    seconds_each
+        The estimated time of one job [s].
+    memory_bytes
+        The estimated memory of the largest job [bytes].
+    limits
+        The limits (default :data:`DEFAULT_LIMITS`).
+    hint
+        Appended to the message, e.g. which parameter to lower.
+    """
+    check(f"{what}: {int(count)} jobs", memory_bytes=memory_bytes,
+          seconds=float(count) * float(seconds_each), limits=limits, hint=hint)

@@ -481,10 +481,17 @@ def _fixed_constants(loop: _Loop) -> NDArray[np.float64]:
     ], dtype=float)
 
 
+#: CPU seconds per simulated second of the lumped loop (event-based integration: about 1 s
+#: for the default 100 s run from rest, stick-slip included, on the reference machine; an
+#: upper estimate, checked before a run against :mod:`drilltutor.limits`).
+LUMPED_SECONDS_PER_SECOND = 0.02
+
+
 def _setup(point, gains, t_end, x0, linear, lp, friction, params, n_out, name):
     """Validated inputs of a run: ``(point, loop, x0, t_end, n_out)``."""
     pt = as_point(point)
     t_end = validate.positive("t_end", t_end)
+    linear = validate.boolean("linear", linear)
     if gains is not None and (not isinstance(gains, (tuple, list)) or len(gains) != 2):
         raise ParameterTypeError("gains must be a pair (Kp, Ki) of physical gains or None")
     Kp, Ki = physical_gains(pt.kp, pt.ki, params) if gains is None else gains
@@ -496,9 +503,10 @@ def _setup(point, gains, t_end, x0, linear, lp, friction, params, n_out, name):
         raise ParameterError("x0 must be 4 finite values (theta, omega_r, omega_b, z2)")
     n_out = validate.integer("n_out", n_out, lo=3)
     check_limits(
-        f"{name} (n_out={n_out})",
+        f"{name} (n_out={n_out}, t_end={t_end:g})",
         memory_bytes=8.0 * 12 * n_out,
-        hint="lower n_out",
+        seconds=LUMPED_SECONDS_PER_SECOND * t_end,
+        hint="lower n_out or t_end",
     )
     fp = FrictionParameters() if friction is None else friction
     validate.instance("friction", fp, FrictionParameters)
@@ -577,7 +585,8 @@ def simulate_lumped(
     """
     pt, loop, y, t_end, n_out = _setup(point, gains, t_end, x0, linear, lp, friction, params,
                                        n_out, "simulate_lumped")
-    tt, Y, M, events = _integrate(loop, y, t_end, n_out, validate.positive("rtol", rtol))
+    tt, Y, M, events = _integrate(loop, y, t_end, n_out,
+                                  validate.in_range("rtol", rtol, 1e-14, 0.1))
     return _result(pt, loop, tt, Y, M, events, False)
 
 

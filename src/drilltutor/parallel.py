@@ -58,6 +58,9 @@ def map_jobs(
     from tqdm.auto import tqdm
 
     check_executor(executor)
+    from . import validate
+
+    progress = validate.boolean("progress", progress)
     job_list: Sequence[J] = list(jobs)
     bar = tqdm(total=len(job_list), disable=not progress, desc=desc)
     try:

@@ -75,8 +75,8 @@ def check_gains(kp: float, ki: float, *, need_equilibrium: bool = True) -> tuple
     tuple of float
         ``(kp, ki)`` as Python floats.
     """
-    kp = validate.nonnegative("kp", kp)
-    ki = validate.finite("ki", ki)
+    kp = validate.in_range("kp", kp, 0.0, validate.KP_MAX)
+    ki = validate.in_range("ki", ki, -validate.KI_MAX, validate.KI_MAX)
     if need_equilibrium and ki == 0.0:
         raise ParameterError(
             "ki must be nonzero: the equilibrium of the paper's Lemma 1 needs ki != 0"

@@ -63,7 +63,7 @@ from . import validate as _v
 from ._roots import _count_sym, _locate
 from ._roots import count_roots as count_roots
 from ._roots import find_roots as find_roots
-from .errors import ParameterError, ResourceLimitError, SolverError
+from .errors import ParameterError, ParameterTypeError, ResourceLimitError, SolverError
 from .parameters import (
     NormalizedParameters,
     as_normalized,
@@ -137,9 +137,13 @@ def characteristic_function(
     kp, ki = check_gains(kp, ki)
     h = _v.nonnegative("delay", delay)
     gam = p.gamma_t if gamma_t is None else _v.finite("gamma_t", gamma_t)
-    slope = _v.finite("friction_slope", friction_slope)
+    slope = _v.in_range("friction_slope", friction_slope, -_v.SLOPE_MAX, _v.SLOPE_MAX)
     _v.choice("delay_on", delay_on, ("both", "proportional"))
-    s = np.asarray(s, dtype=complex)
+    try:
+        s = np.asarray(s, dtype=complex)
+    except (TypeError, ValueError):
+        raise ParameterTypeError(f"s must be a complex number or an array of them, got "
+                                 f"{type(s).__name__}") from None
     lam2 = s * (s + gam) / p.c**2
     C, Sh = _cosh_sinhc(lam2)
     e = np.exp(-s * h) if h > 0 else 1.0
@@ -259,13 +263,15 @@ def rightmost_roots(
         The roots, the count and the decay rate.
     """
     p, (kp, ki) = as_normalized(params), check_gains(kp, ki)
-    for name, v in (("re_min", re_min), ("re_max", re_max), ("im_max", im_max)):
-        _v.finite(name, v)
+    for name, v in (("re_min", re_min), ("re_max", re_max)):
+        _v.in_range(name, v, -1e3, 1e3)
+    _v.in_range("im_max", im_max, 0.0, 1e4, lo_open=True)
+    seeds_per_unit = _v.in_range("seeds_per_unit", seeds_per_unit, 0.1, 100.0)
     if not (re_min < re_max and im_max > 0):
         raise ParameterError(f"need re_min < re_max and im_max > 0, got re_min={re_min:g}, "
                              f"re_max={re_max:g}, im_max={im_max:g}")
     box = (re_min - 1.234e-3, re_max + 1.1e-3, -im_max - 0.0123, im_max + 0.0117)
-    slope = _v.finite("friction_slope", friction_slope)
+    slope = _v.in_range("friction_slope", friction_slope, -_v.SLOPE_MAX, _v.SLOPE_MAX)
 
     def f(z):
         return characteristic_function(p, kp, ki, z, friction_slope=slope)
@@ -309,7 +315,8 @@ def rhp_radius(
     p = as_normalized(params)
     kp, ki = check_gains(kp, ki)
     sig = _v.finite("sigma", sigma)
-    beta = abs((p.c_b + _v.finite("friction_slope", friction_slope)) * p.alpha2)
+    slope = _v.in_range("friction_slope", friction_slope, -_v.SLOPE_MAX, _v.SLOPE_MAX)
+    beta = abs((p.c_b + slope) * p.alpha2)
     c, gam, a = p.c, p.gamma_t, p.c * (p.g + kp)
     if (1 + a) <= math.exp(-2 * (sig + gam / 2) / c) * abs(1 - a):
         raise ParameterError(f"sigma must lie right of the root chain at "
@@ -402,7 +409,7 @@ def spectral_verdict(
     SpectralVerdict
     """
     p, (kp, ki) = as_normalized(params), check_gains(kp, ki)
-    slope = _v.finite("friction_slope", friction_slope)
+    slope = _v.in_range("friction_slope", friction_slope, -_v.SLOPE_MAX, _v.SLOPE_MAX)
     chain = chain_abscissa(p, kp)
     sigma = -min(0.01, 0.25 * -chain) if math.isfinite(chain) else -0.01
     R = rhp_radius(p, kp, ki, sigma=sigma, friction_slope=slope)
@@ -525,7 +532,8 @@ def chebyshev_eigenvalues(
     A[iw[0], ip[0]] -= ki
     A[iw[n], iw[n]] = 1.0
     A[iw[n], iz] = -1.0
-    A[iz, iz] = -(p.c_b + _v.finite("friction_slope", friction_slope)) * p.alpha2
+    slope = _v.in_range("friction_slope", friction_slope, -_v.SLOPE_MAX, _v.SLOPE_MAX)
+    A[iz, iz] = -(p.c_b + slope) * p.alpha2
     A[iz, ip] = -p.alpha1 * D[n]
     B[iz, iz] = 1.0
     ev = scipy.linalg.eig(A, B, right=False)

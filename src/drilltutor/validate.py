@@ -28,7 +28,26 @@ __all__ = [
     "choice",
     "real_array",
     "finite_or_nan",
+    "boolean",
+    "real_tuple",
+    "names",
+    "KP_MAX",
+    "KI_MAX",
+    "RATE_MAX",
+    "SLOPE_MAX",
 ]
+
+#: Largest normalised proportional gain ``kp`` any function accepts (the paper's is 1e-3,
+#: its delay-robust bound about 0.03): beyond it the LMI data and the spectrum's contour
+#: overflow or take without end.
+KP_MAX = 1e3
+#: Largest ``|ki|`` (normalised integral gain; the paper's is 10).
+KI_MAX = 1e8
+#: Largest decay rate ``mu`` [1/s] a certificate is asked for (the paper's ``mu_max`` is
+#: below 0.01; the exact decay rate of any loop here below 10).
+RATE_MAX = 100.0
+#: Largest ``|friction_slope|`` of a linearisation (normalised; the paper's law: below 1).
+SLOPE_MAX = 1e3
 
 
 def _type_name(value: Any) -> str:
@@ -321,3 +340,100 @@ def finite_or_nan(values: Any) -> np.ndarray:
     arr = np.array(values, dtype=np.float64, copy=True)
     arr[~np.isfinite(arr)] = np.nan
     return arr
+
+
+def boolean(name: str, value: Any) -> bool:
+    """``True`` or ``False`` (also ``numpy.bool_``); anything else refused, never its truth.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, used in the error message.
+    value : Any
+        The value to check.
+
+    Returns
+    -------
+    bool
+        ``bool(value)``.
+
+    Raises
+    ------
+    ParameterTypeError
+        If ``value`` is not a bool.
+    """
+    if not isinstance(value, (bool, np.bool_)):
+        raise ParameterTypeError(f"{name} must be True or False, got {_type_name(value)}")
+    return bool(value)
+
+
+def real_tuple(name: str, value: Any, lo: float = -math.inf, hi: float = math.inf, *,
+               lo_open: bool = False, hi_open: bool = False, max_len: int = 10_000,
+               allow_empty: bool = True) -> tuple[float, ...]:
+    """A tuple of finite real numbers in ``[lo, hi]`` from any sequence of them.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, used in the error message.
+    value : sequence of real
+        The numbers (a tuple, list or 1-D array; not a single number, not a string).
+    lo, hi, lo_open, hi_open
+        The allowed interval of each entry, as in :func:`in_range`.
+    max_len : int
+        Most entries allowed.
+    allow_empty : bool
+        Whether an empty sequence is accepted.
+
+    Returns
+    -------
+    tuple of float
+
+    Raises
+    ------
+    ParameterTypeError, ParameterError
+        If ``value`` is not a sequence of real numbers, is too long or empty, or an entry
+        lies outside the interval.
+    """
+    if isinstance(value, np.ndarray):
+        value = value.tolist() if value.ndim == 1 else value
+    if isinstance(value, (str, bytes)) or not isinstance(value, (tuple, list)):
+        raise ParameterTypeError(f"{name} must be a sequence of real numbers, got "
+                                 f"{_type_name(value)}")
+    if len(value) > max_len or (not value and not allow_empty):
+        raise ParameterError(f"{name} must have between {0 if allow_empty else 1} and "
+                             f"{max_len} entries, got {len(value)}")
+    return tuple(in_range(f"{name}[{i}]", v, lo, hi, lo_open=lo_open, hi_open=hi_open)
+                 for i, v in enumerate(value))
+
+
+def names(name: str, value: Any, allowed: Sequence[str], *,
+          allow_empty: bool = False) -> tuple[str, ...]:
+    """A tuple of names, each one of ``allowed``.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name, used in the error message.
+    value : sequence of str
+        The names (a tuple or list; a single string is refused, not split into letters).
+    allowed : sequence of str
+        The accepted names.
+    allow_empty : bool
+        Whether an empty sequence is accepted.
+
+    Returns
+    -------
+    tuple of str
+
+    Raises
+    ------
+    ParameterTypeError, ParameterError
+        If ``value`` is not a sequence of strings or names an unknown one.
+    """
+    if isinstance(value, (str, bytes)) or not isinstance(value, (tuple, list)):
+        raise ParameterTypeError(f"{name} must be a tuple of names from {tuple(allowed)}, "
+                                 f"got {_type_name(value)}")
+    if not value and not allow_empty:
+        raise ParameterError(f"{name} must name at least one of {tuple(allowed)}")
+    return tuple(choice(f"{name}[{i}]", v, allowed) for i, v in enumerate(value))

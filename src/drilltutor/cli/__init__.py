@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import warnings
 from collections.abc import Sequence
 from typing import NoReturn
 
@@ -114,9 +115,16 @@ def _error_line(command: str, exc: BaseException) -> str:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from ._common import emit
+    from ._common import emit, resolve_rig
 
-    result = args.func(args)
+    # warnings (numpy's RuntimeWarning ...) are held back: after an error only its one line
+    # is printed; after a result each distinct warning once, as one line
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("default")
+        resolve_rig(args)
+        result = args.func(args)
+    for line in dict.fromkeys(" ".join(str(w.message).split()) for w in caught):
+        print(f"drilltutor {args.command}: warning: {line}", file=sys.stderr)
     try:
         print(emit(result, getattr(args, "json", False)))
         sys.stdout.flush()

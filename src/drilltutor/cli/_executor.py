@@ -15,7 +15,7 @@ from concurrent.futures import Executor
 
 from ..errors import ParameterError
 
-__all__ = ["add_executor_args", "executor_from"]
+__all__ = ["add_executor_args", "executor_from", "scheduler_executor", "check_workers"]
 
 
 def add_executor_args(p: argparse.ArgumentParser) -> None:
@@ -30,6 +30,50 @@ def add_executor_args(p: argparse.ArgumentParser) -> None:
                    help="processes on this machine (default 1: serial)")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="run on a dask.distributed scheduler, e.g. tcp://host:8786")
+
+
+def check_workers(workers: int, address: str | None) -> None:
+    """Refuse a bad ``--workers`` or both ``--workers`` and ``--scheduler`` (one line).
+
+    Parameters
+    ----------
+    workers : int
+        ``--workers``.
+    address : str or None
+        ``--scheduler``.
+    """
+    if not 1 <= workers <= 256:
+        raise ParameterError(f"workers must be in [1, 256], got {workers}")
+    if address is not None and workers > 1:
+        raise ParameterError("give --workers or --scheduler, not both")
+
+
+@contextlib.contextmanager
+def scheduler_executor(address: str) -> Iterator[Executor]:
+    """An executor on the ``dask.distributed`` scheduler at ``address``, closed on exit.
+
+    Parameters
+    ----------
+    address : str
+        ``tcp://host:8786`` (or any address ``distributed.Client`` takes).
+
+    Yields
+    ------
+    concurrent.futures.Executor
+    """
+    try:
+        from distributed import Client
+    except ImportError:
+        raise ParameterError("--scheduler needs dask.distributed (pip install "
+                             "'drilltutor[dask]')") from None
+    try:
+        client = Client(address, timeout=10)
+    except (OSError, ValueError, TypeError) as exc:
+        raise ParameterError(f"scheduler {address!r} cannot be reached ({exc})") from None
+    try:
+        yield client.get_executor()
+    finally:
+        client.close()
 
 
 @contextlib.contextmanager
@@ -47,24 +91,10 @@ def executor_from(args: argparse.Namespace) -> Iterator[Executor | None]:
     concurrent.futures.Executor or None
     """
     workers, address = args.workers, args.scheduler
-    if not 1 <= workers <= 256:
-        raise ParameterError(f"workers must be in [1, 256], got {workers}")
-    if address is not None and workers > 1:
-        raise ParameterError("give --workers or --scheduler, not both")
+    check_workers(workers, address)
     if address is not None:
-        try:
-            from distributed import Client
-        except ImportError:
-            raise ParameterError("--scheduler needs dask.distributed (pip install "
-                                 "'drilltutor[dask]')") from None
-        try:
-            client = Client(address, timeout=10)
-        except OSError as exc:
-            raise ParameterError(f"scheduler {address!r} cannot be reached ({exc})") from None
-        try:
-            yield client.get_executor()
-        finally:
-            client.close()
+        with scheduler_executor(address) as executor:
+            yield executor
         return
     if workers == 1:
         yield None

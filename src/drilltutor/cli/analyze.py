@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import sys
 
+from ._common import real_flag
 from ._executor import add_executor_args, executor_from
 
 
@@ -109,7 +110,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="best (the tightest verified bound, slow), stick (one rigorous "
                         "Theorem 2 solve) or none")
     p.add_argument("--cells", type=int, default=40, help="simulation cells (default 40)")
-    p.add_argument("--t-end", dest="t_end", type=float, default=None,
+    p.add_argument("--t-end", dest="t_end", type=real_flag("--t-end"), default=None,
                    help="simulated horizon [s] (default: 40 periods of the slowest mode, "
                         "100..4000 s)")
     p.add_argument("--ic", choices=("rest", "perturbed", "equilibrium"), default="rest",

@@ -4,14 +4,12 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_gains
+from ._common import add_gains, params_of
 
 
 def _hopf(args: argparse.Namespace) -> dict:
     from ..hopf import critical_omega0
-    from ..parameters import normalize
-
-    r = critical_omega0(args.kp, args.ki, params=normalize(convention=args.convention))
+    r = critical_omega0(args.kp, args.ki, params=params_of(args))
     out = r.as_dict()
     del out["scan"]
     out["_table"] = [["quantity", "value"], ["status", r.status],

@@ -7,8 +7,7 @@ from __future__ import annotations
 
 import argparse
 
-from ..parameters import normalize
-from ._common import add_gains, add_order
+from ._common import add_gains, add_order, params_of, real_flag
 
 FORMS = ("rigorous", "printed")  # the choices of drilltutor.lmi.FORMS (checked by the tests)
 
@@ -18,7 +17,7 @@ DELAY_WARNING = ("the certificate holds only for the delay-free model: kp is abo
 
 
 def _params(args: argparse.Namespace):
-    return normalize(convention=args.convention)
+    return params_of(args)
 
 
 def _warning_rows(delay_robust: bool) -> list[list[str]]:
@@ -43,9 +42,13 @@ def _cap(value: str | None) -> float | str | None:
     if value is None or value == "mu_max":
         return value
     try:
-        return float(value)
+        x = float(value)
     except ValueError:
-        raise ValueError(f"cap must be 'mu_max' or a number > 0, got {value!r}") from None
+        x = float("nan")
+    if not 0.0 < x <= 100.0 or x < 1e-12:
+        raise ValueError(f"--cap must be 'mu_max' or a number in (0, 100] of magnitude >= "
+                         f"1e-12, got {value!r}")
+    return x
 
 
 def _decay_rate(args: argparse.Namespace) -> dict:
@@ -85,10 +88,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     """
     p = sub.add_parser("stability", help="Theorem 1 / Corollary 1 LMI with verified margins")
     _common(p)
-    p.add_argument("--mu", type=float, default=0.0, help="decay rate to certify (default 0)")
+    p.add_argument("--mu",
+                   type=real_flag("--mu"), default=0.0, help="decay rate to certify (default 0)")
     p.set_defaults(func=_stability)
     p = sub.add_parser("decay-rate", help="largest decay rate certified by Corollary 1")
     _common(p)
     p.add_argument("--cap", default=None, help="'mu_max' or a number: bisect on [0, cap]")
-    p.add_argument("--tol", type=float, default=1e-7, help="bisection tolerance")
+    p.add_argument("--tol", type=real_flag("--tol"), default=1e-7, help="bisection tolerance")
     p.set_defaults(func=_decay_rate)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_convention
+from ._common import add_convention, add_rig, params_of, real_flag
 
 _PRINTED_KEYS = ("c_t", "c_a", "alpha1", "beta1", "alpha2", "beta2", "g", "h")
 
@@ -14,11 +14,11 @@ def _run(args: argparse.Namespace) -> dict:
     from .. import validate
     from ..friction import T0, T_max, T_min, static_bound
     from ..paper import PRINTED
-    from ..parameters import delay_robust, kp_delay_bound, mu_max, normalize
+    from ..parameters import delay_robust, kp_delay_bound, mu_max
 
     kp = validate.nonnegative("--kp", args.kp)
     omega0 = validate.finite("--omega0", args.omega0)
-    params = normalize(convention=args.convention)
+    params = params_of(args)
     values = params.as_dict()
     fr = params.friction
     derived = {
@@ -61,6 +61,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     """
     p = sub.add_parser("params", help="normalised parameters, mu_max, kp bound, T0")
     add_convention(p)
-    p.add_argument("--kp", type=float, default=1e-3, help="proportional gain >= 0 (default 1e-3)")
-    p.add_argument("--omega0", type=float, default=5.0, help="reference speed for T0 [rad/s]")
+    p.add_argument("--kp", type=real_flag("--kp"), default=None,
+                   help="proportional gain >= 0 (default 1e-3, or the rig's)")
+    p.add_argument("--omega0", type=real_flag("--omega0"), default=None,
+                   help="reference speed for T0 [rad/s] (default 5, or the rig's)")
+    add_rig(p)
     p.set_defaults(func=_run)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_gains, add_order
+from ._common import add_gains, add_order, params_of, real_flag
 from .linear import DELAY_WARNING
 
 # the choices of drilltutor.practical (kept literal here so that --help needs no solver)
@@ -33,11 +33,12 @@ def _best(args: argparse.Namespace) -> dict:
     except ImportError:
         raise ValueError("--best needs drilltutor.sharp (the sharper bound), which is not "
                          "installed in this build") from None
-    from ..parameters import delay_robust, normalize
+    from ..parameters import delay_robust
 
     point = _point(args)
-    out = dict(sharp.best_bound(args.N, point).as_dict())
-    out.setdefault("delay_robust", bool(delay_robust(normalize(), point.kp)))
+    params = params_of(args)
+    out = dict(sharp.best_bound(args.N, point, params=params).as_dict())
+    out.setdefault("delay_robust", bool(delay_robust(params, point.kp)))
     if not out["delay_robust"]:
         out["_table"] = [["quantity", "value"]] + [
             [k, v] for k, v in out.items() if not str(k).startswith("_")
@@ -61,13 +62,12 @@ def _refuse_unstable(args: argparse.Namespace) -> None:
     not, ``|ki|`` beyond the contour limit).
     """
     from ..errors import DrilltutorError
-    from ..parameters import normalize
     from ..spectrum import spectral_verdict
 
     if args.ki == 0 or args.kp < 0:
         return  # refused by the library with its own message
     try:
-        v = spectral_verdict(normalize(), args.kp, args.ki, locate=False)
+        v = spectral_verdict(params_of(args), args.kp, args.ki, locate=False)
     except DrilltutorError:
         return
     if not v.stable:
@@ -94,7 +94,7 @@ def _run(args: argparse.Namespace) -> dict:
     opts = PAPER.replace(tau0=args.tau0, form=args.form, which_eps=args.which_eps,
                          sectors=args.sectors, tau0_search=args.search, t_min=args.t_min,
                          t_max=args.t_max)
-    b = practical_bound(args.N, _point(args), opts)
+    b = practical_bound(args.N, _point(args), opts, params=params_of(args))
     out = {
         "X_bound": b.X_bound,
         "bounds": "|z1~|" if b.which_eps == "printed" else "||X~||_H",
@@ -127,9 +127,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     """
     p = sub.add_parser("bound", help="practical-stability bound X_bound (Theorem 2)")
     add_order(p)
-    p.add_argument("--omega0", type=float, default=5.0, help="reference speed [rad/s]")
+    p.add_argument("--omega0", type=real_flag("--omega0"), default=None,
+                   help="reference speed [rad/s] (default 5, or the rig's)")
     add_gains(p, convention=False)
-    p.add_argument("--tau0", type=float, default=None,
+    p.add_argument("--tau0", type=real_flag("--tau0"), default=None,
                    help="fixed tau0 (default: searched over (0, 2 mu_max))")
     p.add_argument("--form", choices=FORMS, default=None,
                    help="printed (the paper's Eq. (27), the default: the paper's procedure) "
@@ -142,8 +143,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "phases")
     p.add_argument("--search", choices=TAU0_SEARCHES, default=None,
                    help="tau0 search: paper (2 mu_max 0.99^k, the default) or optimal")
-    p.add_argument("--t-min", dest="t_min", type=float, default=None, help="T_min [N m]")
-    p.add_argument("--t-max", dest="t_max", type=float, default=None, help="T_max [N m]")
+    p.add_argument("--t-min", dest="t_min",
+                   type=real_flag("--t-min"), default=None, help="T_min [N m]")
+    p.add_argument("--t-max", dest="t_max",
+                   type=real_flag("--t-max"), default=None, help="T_max [N m]")
     p.add_argument("--best", action="store_true",
                    help="the tightest verified bound on ||X~||_H (drilltutor.sharp)")
     p.set_defaults(func=_run)

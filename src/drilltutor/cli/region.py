@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_convention, add_order
+from ._common import add_convention, add_order, add_rig, params_of, real_flag
 from ._executor import add_executor_args, executor_from
 
 
@@ -12,7 +12,6 @@ def _stability_map(args: argparse.Namespace) -> dict:
     import numpy as np
 
     from .. import validate as v
-    from ..parameters import normalize
     from ..region import two_sided_map
 
     grid = v.integer("grid", args.grid, 2, 60)
@@ -24,8 +23,8 @@ def _stability_map(args: argparse.Namespace) -> dict:
     kis = np.concatenate([-np.geomspace(ki_max, 0.1, n_neg),
                           np.geomspace(0.1, ki_max, grid - n_neg)])
     with executor_from(args) as executor:
-        m = two_sided_map(args.N, kps, kis, form=args.form, mu=args.mu, params=normalize(
-            convention=args.convention), progress=False, executor=executor)
+        m = two_sided_map(args.N, kps, kis, form=args.form, mu=args.mu, params=params_of(args),
+            progress=False, executor=executor)
     out = {k: val for k, val in m.as_dict().items() if k not in ("certified", "exact")}
     out["_table"] = [["quantity", "value"], ["N", m.N], ["form", m.form], ["mu", m.mu],
                      ["cells", m.exact.size], ["exact fraction (stable)", m.exact_fraction],
@@ -47,10 +46,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     add_order(p)
     p.add_argument("--form", choices=("rigorous", "printed"), default="rigorous")
     p.add_argument("--grid", type=int, default=8, help="grid points per axis (default 8)")
-    p.add_argument("--kp-max", type=float, default=0.05, help="largest kp (default 0.05)")
-    p.add_argument("--ki-max", type=float, default=1000.0, help="largest |ki| (default 1000)")
-    p.add_argument("--mu", type=float, default=0.0,
+    p.add_argument("--kp-max",
+                   type=real_flag("--kp-max"), default=0.05, help="largest kp (default 0.05)")
+    p.add_argument("--ki-max",
+                   type=real_flag("--ki-max"), default=1000.0, help="largest |ki| (default 1000)")
+    p.add_argument("--mu", type=real_flag("--mu"), default=0.0,
                    help="decay rate (default 0): Corollary 1 vs exact decay rate >= mu")
     add_convention(p)
+    add_rig(p)
     add_executor_args(p)
     p.set_defaults(func=_stability_map)

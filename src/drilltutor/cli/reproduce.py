@@ -443,8 +443,19 @@ def _run(args: argparse.Namespace) -> dict:
     only = None
     if args.only:
         only = [s.strip() for s in args.only.split(",") if s.strip()]
-    if args.workers < 1:
-        raise ParameterError(f"workers must be >= 1, got {args.workers}")
+    from ._executor import check_workers, scheduler_executor
+
+    check_workers(args.workers, args.scheduler)
+    if args.scheduler is not None:  # a dask cluster: its workers are its own to end
+        with scheduler_executor(args.scheduler) as executor:
+            try:
+                result = reproduce(args.outdir, quick=args.quick, only=only,
+                                   progress=not args.no_progress, executor=executor)
+            except KeyboardInterrupt as exc:
+                word = "terminated" if type(exc).__name__ == "Terminated" else "interrupted"
+                print(f"drilltutor reproduce: {word}; no output written", file=sys.stderr)
+                raise SystemExit(143 if word == "terminated" else 130) from None
+        return _finish(result)
     executor = None
     if args.workers > 1:
         import multiprocessing
@@ -467,6 +478,11 @@ def _run(args: argparse.Namespace) -> dict:
     finally:
         if executor is not None:
             executor.shutdown()
+    return _finish(result)
+
+
+def _finish(result: dict) -> dict:
+    """Mark a run that recorded failed items (exit code 1)."""
     if result["errors"] or result["figure_errors"]:
         n = len(result["errors"]) + len(result["figure_errors"])
         print(f"drilltutor reproduce: {n} failed item(s), see numbers.json", file=sys.stderr)
@@ -492,6 +508,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                         "numbers.json (an unknown name lists them)")
     p.add_argument("--workers", type=int, default=1,
                    help="processes running the number items (default 1)")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                   help="run the number items on a dask.distributed scheduler, e.g. "
+                        "tcp://host:8786 (instead of --workers)")
     p.add_argument("--no-progress", dest="no_progress", action="store_true",
                    help="hide the progress bar")
     p.set_defaults(func=_run)

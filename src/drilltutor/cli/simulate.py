@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from ._common import add_rig, real_flag
+
 # the choices, spelled here so that registering the subcommand imports no model code
 # (tests check they equal drilltutor.models.IC_KINDS and SCHEMES)
 IC_CHOICES = ("rest", "equilibrium", "perturbed", "energy")
@@ -52,9 +54,9 @@ def _table(r, stats: dict, args: argparse.Namespace) -> list[list]:
 def _run(args: argparse.Namespace) -> dict:
     from ..models import Perturbed, TorsionalModel, simulate
     from ..operating import OperatingPoint
-    from ..parameters import normalize
+    from ._common import params_of
 
-    params = normalize()
+    params = params_of(args)
     point = OperatingPoint(args.omega0, args.kp, args.ki)
     ic = Perturbed(args.amplitude) if args.ic == "perturbed" else args.ic
     r = simulate(
@@ -100,14 +102,21 @@ def register(sub: argparse._SubParsersAction) -> None:
         "energy over the last third of the run.  A run whose |z1| or |z2| exceeds 1e6 is "
         "reported as diverged (with the time it did).",
     )
-    p.add_argument("--omega0", type=float, default=5.0, help="set point Omega0 [rad/s] (5)")
-    p.add_argument("--kp", type=float, default=1e-3, help="proportional gain (1e-3)")
-    p.add_argument("--ki", type=float, default=10.0, help="integral gain (10)")
+    p.add_argument("--omega0", type=real_flag("--omega0"), default=None,
+                   help="set point Omega0 [rad/s] (5, or the rig's)")
+    p.add_argument("--kp", type=real_flag("--kp"), default=None,
+                   help="proportional gain (1e-3, or the rig's)")
+    p.add_argument("--ki", type=real_flag("--ki", nonzero=True), default=None,
+                   help="integral gain (10, or the rig's)")
     p.add_argument("--ic", choices=IC_CHOICES, default="perturbed", help="initial data")
-    p.add_argument("--amplitude", type=float, default=0.1, help="A of the perturbed data (0.1)")
-    p.add_argument("--t-end", dest="t_end", type=float, default=100.0, help="horizon [s]")
+    p.add_argument("--amplitude",
+                   type=real_flag("--amplitude"), default=0.1, help="A of the perturbed data (0.1)")
+    p.add_argument("--t-end", dest="t_end",
+                   type=real_flag("--t-end"), default=100.0, help="horizon [s]")
     p.add_argument("--cells", type=int, default=80, help="space cells, >= 2 (80)")
     p.add_argument("--scheme", choices=SCHEME_CHOICES, default="filippov", help="scheme")
-    p.add_argument("--dt", type=float, default=None, help="time step (paper scheme only)")
+    p.add_argument("--dt",
+                   type=real_flag("--dt"), default=None, help="time step (paper scheme only)")
     p.add_argument("--linear", action="store_true", help="linearised torque (Eq. (10))")
+    add_rig(p)
     p.set_defaults(func=_run)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from ._common import add_gains
+from ._common import add_gains, params_of, real_flag
 
 
 def _spectrum(args: argparse.Namespace) -> dict:
@@ -12,11 +12,11 @@ def _spectrum(args: argparse.Namespace) -> dict:
 
     from .. import spectrum as sp
     from .. import validate as v
-    from ..parameters import mu_max, normalize
+    from ..parameters import mu_max
 
     count = v.integer("count", args.count, 1, 1000)
     im_max = v.in_range("im-max", args.im_max, 0.0, 1e4, lo_open=True)
-    params = normalize(convention=args.convention)
+    params = params_of(args)
     verdict = sp.spectral_verdict(params, args.kp, args.ki)
     box = sp.rightmost_roots(params, args.kp, args.ki, im_max=im_max)
     # roots of the proof region (any Re >= sigma, however far right) and of the display box
@@ -53,8 +53,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     """
     p = sub.add_parser("spectrum", help="exact spectrum: roots and a stability verdict "
                        "proved over the whole right half plane")
-    add_gains(p)
+    add_gains(p, ki_nonzero=False)
     p.add_argument("--count", type=int, default=5, help="number of roots to print (default 5)")
-    p.add_argument("--im-max", type=float, default=120.0,
+    p.add_argument("--im-max", type=real_flag("--im-max"), default=120.0,
                    help="also list the roots with |Im s| <= im-max (default 120)")
     p.set_defaults(func=_spectrum)

@@ -11,7 +11,11 @@ from .. import validate
 from ..errors import ParameterError
 from ..limits import Limits, check
 
-__all__ = ["gains", "order", "rate", "lmi_estimate", "check_size"]
+__all__ = ["gains", "order", "rate", "lmi_estimate", "check_size", "N_MAX"]
+
+#: Largest projection order any LMI accepts: its matrices alone take (2 N)^2 floats each (at
+#: N = 10**12 a MemoryError, not a refusal); the time estimate refuses far smaller ones.
+N_MAX = 2000
 
 # Calibration of :func:`lmi_estimate` on the reference machine (one core, Clarabel through
 # cvxpy): Theorem 1 builds and solves in 0.27 s at N = 5 (n_xi = 16), 1.0 s at N = 10 and
@@ -33,8 +37,8 @@ def gains(kp, ki, *, need_equilibrium: bool = True) -> tuple[float, float]:
     -------
     tuple of float
     """
-    kp = validate.nonnegative("kp", kp)
-    ki = validate.finite("ki", ki)
+    kp = validate.in_range("kp", kp, 0.0, validate.KP_MAX)
+    ki = validate.in_range("ki", ki, -validate.KI_MAX, validate.KI_MAX)
     if need_equilibrium and ki == 0.0:
         raise ParameterError("ki must be nonzero: the equilibrium of Lemma 1 needs ki != 0")
     return kp, ki
@@ -52,7 +56,7 @@ def order(N) -> int:
     -------
     int
     """
-    return validate.integer("N", N, lo=0)
+    return validate.integer("N", N, lo=0, hi=N_MAX)
 
 
 def rate(name: str, value) -> float:
@@ -69,7 +73,7 @@ def rate(name: str, value) -> float:
     -------
     float
     """
-    return validate.nonnegative(name, value)
+    return validate.in_range(name, value, 0.0, validate.RATE_MAX)
 
 
 def lmi_estimate(n: int, n_blocks: int = 1) -> tuple[float, float]:

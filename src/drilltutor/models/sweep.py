@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .. import limits as _limits
 from .. import validate
 from ..errors import ParameterError
 from ..operating import OperatingPoint, as_point
@@ -14,7 +15,7 @@ from ..parallel import map_jobs
 from ._equilibrium import TorsionalModel
 from ._result import LimitCycleStats
 from ._save import SaveAt
-from ._simulate import as_scheme, simulate
+from ._simulate import as_scheme, estimate, simulate
 from .filippov import Filippov
 from .paper import FirstOrder
 
@@ -146,6 +147,7 @@ def sweep_omega0(
     *,
     executor=None,
     progress: bool = False,
+    limits=None,
 ) -> SweepResult:
     """Batched runs over ``Omega0`` (the data of the paper's Figs. 7 and 8 style diagrams).
 
@@ -160,6 +162,9 @@ def sweep_omega0(
         ``dask.distributed`` client's ``get_executor()``): one job per chunk.
     progress
         Show a progress bar over chunks.
+    limits
+        :class:`drilltutor.limits.Limits` the whole sweep is checked against before its
+        first run (the simulator's estimate for every speed; default the package's).
 
     Returns
     -------
@@ -175,6 +180,12 @@ def sweep_omega0(
     if om.ndim != 1 or om.size == 0:
         raise ParameterError("omega0 must be a non-empty 1-D array of finite values")
     bs = opts.batch_size
+    scheme = as_scheme(opts.scheme)
+    mem, sec = estimate(opts.model, scheme, opts.t_end, SaveAt(), om.size)
+    mem_chunk, _ = estimate(opts.model, scheme, opts.t_end, SaveAt(), min(bs, om.size))
+    _limits.check(f"sweep_omega0 ({om.size} speeds, cells={scheme.cells}, "
+                  f"t_end={opts.t_end:g})", memory_bytes=mem_chunk, seconds=sec,
+                  limits=limits, hint="use fewer speeds, a shorter t_end or fewer cells")
     jobs = [(opts, tuple(om[i : i + bs])) for i in range(0, om.size, bs)]
     chunks = map_jobs(_sweep_chunk, jobs, executor=executor, progress=progress, desc="Omega0 sweep")
     rows = [row for chunk in chunks for row in chunk]

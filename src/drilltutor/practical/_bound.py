@@ -13,9 +13,9 @@ from numpy.typing import NDArray
 
 from .. import validate
 from ..errors import ParameterError, ParameterTypeError
-from ..limits import Limits
+from ..limits import Limits, check
 from ..lmi import Certificate as _Certificate
-from ..lmi import check_size, order
+from ..lmi import check_size, lmi_estimate, order
 from ..operating import OperatingPoint, as_point
 from ..parallel import map_jobs
 from ..parameters import NormalizedParameters, delay_robust, mu_max
@@ -268,6 +268,18 @@ class BoundCurve:
         return np.array([b.tau0 for b in self.bounds])
 
 
+def _search_solves(o: BoundOptions) -> int:
+    """Solves one bound's ``tau0`` search is estimated to take: 1 at a fixed ``tau0``; the
+    optimal search's grid and its bounded Brent (at most ``n_grid + 2 + 20``); the paper's
+    search stops at its first feasible ``tau0``: 40 is an estimate of it, not a bound
+    (``max_steps`` bounds it)."""
+    if o.tau0 is not None:
+        return 1
+    if o.tau0_search == "optimal":
+        return o.n_grid + 22
+    return min(o.max_steps, 40)
+
+
 def _bound_job(job: tuple) -> PracticalBound:
     """Top-level (picklable) worker of :func:`bound_curve`."""
     N, point, options, params, limits = job
@@ -308,18 +320,26 @@ def bound_curve(parameter: str, values: Sequence[float], *, N: int = 5,
     if not vals:
         raise ParameterError("values must not be empty")
     pt = as_point(point)
+    if not isinstance(options, BoundOptions):
+        raise ParameterTypeError(f"options must be a BoundOptions, got {type(options).__name__}")
     jobs = []
     for v in vals:
         n, p, o = N, pt, options
         if parameter == "N":
-            n = validate.integer("N", v, lo=0)
+            n = order(v)
         elif parameter == "tau0":
             o = options.replace(tau0=v)
         else:
             p = pt.replace(**{parameter: v})
-        # validate in the caller's process, so bad input fails fast and clearly
+        jobs.append((order(n), p, o, params, limits))
+    # the whole curve, before its first solve: each value's search x one LMI's estimate
+    seconds = sum(_search_solves(o) * lmi_estimate(2 * (n + 1) + 6)[1] for n, _, o, _, _ in jobs)
+    memory = max(lmi_estimate(2 * (n + 1) + 6)[0] for n, _, _, _, _ in jobs)
+    check(f"bound_curve ({parameter}: {len(jobs)} values)", memory_bytes=memory,
+          seconds=seconds, limits=limits,
+          hint="use fewer values or a lower N (or pass larger drilltutor.limits.Limits)")
+    for n, p, o, _, _ in jobs:  # validate in the caller's process: bad input fails fast
         build_practical(params, p.kp, p.ki, n, p.omega0, t_min=o.t_min, t_max=o.t_max)
-        jobs.append((n, p, o, params, limits))
     out = map_jobs(_bound_job, jobs, executor=executor, progress=progress, desc=parameter)
     return BoundCurve(parameter=parameter, values=tuple(float(v) for v in vals),
                       bounds=tuple(out))

@@ -14,7 +14,6 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from .. import validate
-from ..errors import ParameterError
 from ..lmi import DEFAULT_FORM, FORMS
 from ._matrices import SECTOR_SETS
 
@@ -97,9 +96,8 @@ class BoundOptions:
         put(self, "t_max", _optional("t_max", self.t_max, validate.positive))
         put(self, "torque_unit", _optional("torque_unit", self.torque_unit, validate.positive))
         if self.breakpoints is not None:
-            bps = tuple(validate.real("breakpoints", b) for b in self.breakpoints)
-            if not bps or any(not (0 < b < float("inf")) for b in bps):
-                raise ParameterError("breakpoints must be finite and > 0")
+            bps = validate.real_tuple("breakpoints", self.breakpoints, 0.0, 1e12,
+                                      lo_open=True, max_len=1000, allow_empty=False)
             put(self, "breakpoints", bps)
 
     def replace(self, **changes: Any) -> BoundOptions:

@@ -494,6 +494,8 @@ def run_method(method: str, N: int = 5, point: OperatingPoint | None = None, *,
     MethodResult
     """
     validate.choice("method", method, METHODS)
+    fractions = validate.real_tuple("fractions", fractions, 0.0, 1.0, lo_open=True,
+                                    max_len=100, allow_empty=False)
     from ..parallel import check_executor
 
     check_executor(executor)

@@ -125,13 +125,23 @@ def necessary_radius(N: int = 5, point: OperatingPoint | None = None, *,
     """
     import cvxpy as cp
 
+    from .. import validate
+    from ..lmi import order
     from ..parameters import mu_max, normalize
     from ..practical import build_practical
     from ..theorem1 import S_N
     from ._modes import _eps_weights
+    from ._simcheck import IC_NAMES
 
     t0 = time.perf_counter()
     point = as_point(point)
+    N = order(N)
+    tau0_fraction = validate.in_range("tau0_fraction", tau0_fraction, 0.0, 1.0, lo_open=True)
+    poles = validate.real_tuple("poles", poles, -1e3, 1e3, max_len=20)
+    ics = validate.names("ics", ics, IC_NAMES)
+    t_end = validate.positive("t_end", t_end)
+    settle = validate.in_range("settle", settle, 0.0, t_end, hi_open=True)
+    every = validate.integer("every", every, 1, 10_000)
     p = normalize() if params is None else params
     tau0 = tau0_fraction * 2.0 * mu_max(p, point.kp)
     pm = build_practical(params, point.kp, point.ki, N, point.omega0)

@@ -97,6 +97,9 @@ def simulated_attractor(point: OperatingPoint, *, params=None, t_end: float = 30
     -------
     Attractor
     """
+    from .. import validate
+
+    ics = validate.names("ics", ics, IC_NAMES)
     out, peak = {}, {}
     for ic in ics:
         r = _simulate(point, ic, t_end=t_end, params=params)

@@ -109,7 +109,7 @@ def _upper_cap(cap, params, kp: float) -> float:
     if isinstance(cap, str):
         validate.choice("cap", cap, ("mu_max",))
         return _mu_max(params, kp)
-    return validate.positive("cap", cap)
+    return validate.in_range("cap", cap, 0.0, validate.RATE_MAX, lo_open=True)
 
 
 #: Relative overshoot of the extrapolated limit while bracketing (a first "not certified"
