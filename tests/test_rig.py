@@ -184,3 +184,53 @@ def test_rig_explorer_frames_come_from_the_rig():
     assert below["data"][1]["y"] == [0.8 * w_star] * 2
     ex = rig_explorer()
     assert [c.name for c in ex.controls] == ["rig", "omega0", "kp_factor", "ki_factor"]
+
+
+# ------------------------------------------------------- --rig on the older commands
+def _cli_json(argv: list[str]) -> dict:
+    import contextlib
+    import io
+    import json
+
+    from drilltutor.cli import main
+
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        assert main([*argv, "--json"]) == 0
+    return json.loads(buf.getvalue())
+
+
+def test_rig_flag_gives_the_rigs_parameters_and_gains():
+    deep = load_rig("deep")
+    out = _cli_json(["params", "--rig", "deep"])
+    assert out["normalized"] == pytest.approx(
+        {k: v for k, v in deep.params.as_dict().items() if k != "convention"})
+    assert (out["kp"], out["omega0"]) == (deep.point.kp, deep.point.omega0)
+    assert out["normalized"] != _cli_json(["params"])["normalized"]
+    # a flag still wins over the rig's default
+    assert _cli_json(["params", "--rig", "deep", "--kp", "0.002"])["kp"] == 0.002
+
+
+def test_rig_flag_on_the_spectrum_and_hopf_equals_the_library():
+    from drilltutor.hopf import critical_omega0
+    from drilltutor.spectrum import spectral_verdict
+
+    shallow = load_rig("shallow")
+    kp, ki = shallow.point.gains
+    out = _cli_json(["spectrum", "--rig", "shallow"])
+    v = spectral_verdict(shallow.params, kp, ki)
+    assert (out["kp"], out["ki"], out["stable"]) == (kp, ki, v.stable)
+    assert out["decay_rate"] == pytest.approx(v.decay_rate, rel=1e-9)
+    crit = _cli_json(["hopf", "--rig", "shallow"])
+    assert crit["omega0_critical"] == pytest.approx(
+        critical_omega0(kp, ki, params=shallow.params).omega0_critical, rel=1e-9)
+
+
+def test_rig_paper_equals_the_default_and_simulate_uses_the_rig():
+    with_rig, default = (_cli_json(["stability", "--N", "0", *extra])
+                         for extra in (["--rig", "paper"], []))
+    with_rig.pop("solve_time"), default.pop("solve_time")
+    assert with_rig == default
+    deep = load_rig("deep")
+    sim = _cli_json(["simulate", "--rig", "deep", "--t-end", "5", "--cells", "20"])
+    assert (sim["omega0"], sim["kp"], sim["ki"]) == (deep.point.omega0, *deep.point.gains)

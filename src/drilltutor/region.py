@@ -192,7 +192,7 @@ def two_sided_map(
     p = as_normalized(params)
     N = _v.integer("N", N, 0, 30)
     form = _v.choice("form", form, FORMS)
-    mu = _v.nonnegative("mu", mu)
+    mu = _v.in_range("mu", mu, 0.0, _v.RATE_MAX)
     kp_arr, ki_arr = _grid(kps, kis)
     from .lmi import check_size
     from .parallel import check_executor
