@@ -68,3 +68,22 @@ def test_stability_map_scheduler_flag_equals_serial(cluster):
             assert main(argv + extra) == 0
         outs.append(json.loads(buf.getvalue()))
     assert outs[0] == outs[1]
+
+
+def _json_of(argv: list[str]) -> dict:
+    buf = io.StringIO()
+    with contextlib.redirect_stdout(buf):
+        assert main(argv) == 0
+    return json.loads(buf.getvalue())
+
+
+def test_reproduce_scheduler_equals_serial(cluster, tmp_path):
+    c, _ = cluster
+    outs = []
+    for name, extra in (("serial", []), ("dask", ["--scheduler", c.scheduler_address])):
+        _json_of(["reproduce", str(tmp_path / name), "--quick", "--no-progress", "--only",
+                  "tab:alpha,tab:normParameters", "--json", *extra])
+        numbers = json.loads((tmp_path / name / "numbers.json").read_text())
+        numbers.pop("timings_s")
+        outs.append(numbers)
+    assert outs[0] == outs[1] and outs[0]["comparisons"]
