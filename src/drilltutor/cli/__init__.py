@@ -14,8 +14,11 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
+import warnings
 from collections.abc import Sequence
 from typing import NoReturn
+
+from .. import _startup
 
 __all__ = ["main", "build_parser", "join_negative_values", "EXIT_ERROR", "EXIT_INTERRUPTED",
            "EXIT_TERMINATED", "Terminated"]
@@ -112,9 +115,16 @@ def _error_line(command: str, exc: BaseException) -> str:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from ._common import emit
+    from ._common import emit, resolve_rig
 
-    result = args.func(args)
+    # warnings (numpy's RuntimeWarning ...) are held back: after an error only its one line
+    # is printed; after a result each distinct warning once, as one line
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("default")
+        resolve_rig(args)
+        result = args.func(args)
+    for line in dict.fromkeys(" ".join(str(w.message).split()) for w in caught):
+        print(f"drilltutor {args.command}: warning: {line}", file=sys.stderr)
     try:
         print(emit(result, getattr(args, "json", False)))
         sys.stdout.flush()
@@ -181,8 +191,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     argv = join_negative_values(list(sys.argv[1:] if argv is None else argv))
     debug = "--debug" in argv
     command = next((a for a in argv if not a.startswith("-")), "")
-    previous = _install_sigterm()
+    previous = None
     try:
+        # from here on Ctrl-C and SIGTERM unwind through the handlers below (the start-up
+        # handler of drilltutor._startup exits at once: it covers the imports before this)
+        previous = _install_sigterm()
+        _startup.release()
         parser = build_parser()
         try:
             args = parser.parse_args(argv)
