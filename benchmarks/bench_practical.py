@@ -25,7 +25,7 @@ from drilltutor.practical import PAPER, STICK_VALID, practical_bound
 opts = {preset}.replace(tau0_search={search!r})
 """
 BODY = """
-b = practical_bound(5, None, opts)
+b = practical_bound(5, None, options=opts)
 (b.n_solves, float(f"{b.X_bound:.6g}"), b.verdict)
 """
 CURVE_SETUP = """
@@ -38,7 +38,7 @@ ki = np.linspace(0.5, 16.0, {points})
 """
 CURVE_BODY = """
 with ProcessPoolExecutor(max_workers=2, mp_context=multiprocessing.get_context("spawn")) as ex:
-    c = bound_curve("ki", ki, N=5, options=PAPER.replace(tau0_search="optimal"),
+    c = bound_curve(5, parameter="ki", values=ki, options=PAPER.replace(tau0_search="optimal"),
                     executor=ex, progress=False)
 (float(np.nanmin(c.x_bound)), float(np.nanmax(c.x_bound)))
 """

@@ -21,6 +21,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import _timing  # noqa: E402
 
+from drilltutor import Gains
+
 
 def grid(n: int) -> tuple[np.ndarray, np.ndarray]:
     """The plane of the CLI's ``stability-map``: kp in [0, 0.05], ki from -1000 to 1000."""
@@ -38,7 +40,7 @@ def main() -> None:
     ap.add_argument("--order-grid", type=int, default=8)
     args = ap.parse_args()
     tab = _timing.Table("region")
-    t = _timing.measure(lambda: hopf.critical_omega0(1e-3, 10.0), k=3)
+    t = _timing.measure(lambda: hopf.critical_omega0(Gains(1e-3, 10.0)), k=3)
     c = t.out
     tab.add("critical_omega0 (kp=1e-3, ki=10)", t,
             note=f"Omega0* = {c.omega0_critical:.6g} rad/s, f = {c.frequency_hz:.6g} Hz")

@@ -39,7 +39,7 @@ cert.solve_time
 """
 
 TABLE_BODY = """
-rs = [t1.decay_rate(N, 1e-3, 10.0, params=params, tol=1e-7) for N in range(7)]
+rs = [t1.decay_rate(N, Gains(1e-3, 10.0), params=params, tol=1e-7) for N in range(7)]
 [(r.mu, r.iterations) for r in rs]
 """
 
@@ -51,7 +51,7 @@ kis = np.geomspace(0.5, 200.0, {size})
 """
 MAP_BODY = """
 with ProcessPoolExecutor(max_workers={workers}, mp_context=mp.get_context("spawn")) as ex:
-    m = t1.stability_map(kps, kis, 5, params=params, mu=0.0, executor=ex, progress=False)
+    m = t1.stability_map(5, kps, kis, params=params, mu=0.0, executor=ex, progress=False)
 int(m.feasible.sum())
 """
 

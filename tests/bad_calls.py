@@ -25,6 +25,8 @@ import warnings
 from collections import Counter
 from collections.abc import Callable, Iterator
 
+from drilltutor import Gains
+
 TIME_LIMIT = 1.0
 
 #: Bad values tried for every parameter.
@@ -128,7 +130,7 @@ def warm_up() -> None:
 
     from drilltutor import practical_bound, simulate, stability
 
-    stability(0, 1e-3, 10.0)
+    stability(0, Gains(1e-3, 10.0))
     practical_bound(0)
     simulate(t_end=0.1)
 

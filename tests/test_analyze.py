@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 
 import drilltutor.analyze as A
-from drilltutor import ParameterError, kp_delay_bound, mu_max, normalize
+from drilltutor import Gains, ParameterError, kp_delay_bound, mu_max, normalize
 from drilltutor.cli import main
 from drilltutor.rig import load_rig
 
@@ -75,8 +75,8 @@ def test_rig_level_keys_equal_the_library_and_the_commands(paper):
     assert paper["normalized"] == {k: v for k, v in p.as_dict().items()}
     assert paper["kp"] == kp and paper["ki"] == ki
     assert paper["kp_si"] == pytest.approx(kp / p.u_scale, rel=1e-12)
-    assert paper["mu_max"] == mu_max(p, kp)
-    assert paper["kp_delay_bound"] == kp_delay_bound(p)
+    assert paper["mu_max"] == mu_max(Gains(kp=kp), params=p)
+    assert paper["kp_delay_bound"] == kp_delay_bound(params=p)
     spec = _cli("spectrum", "--json")
     assert paper["spectrum"]["stable"] is spec["stable"] is True
     assert paper["spectrum"]["decay_rate"] == spec["decay_rate"]
@@ -102,11 +102,11 @@ def test_set_point_keys_equal_the_library_and_the_commands(paper):
     p, pt = normalize(), load_rig("paper").point
     sp = paper["set_points"][0]
     assert sp["omega0"] == OMEGA0
-    eq = equilibrium(p, pt)
+    eq = equilibrium(pt, params=p)
     assert sp["equilibrium"] == {"T0": eq.T0, "phi_x1": eq.phi_x1, "slope": eq.slope,
                                  "z2": eq.z2}
-    slope = friction_slope(OMEGA0, p.friction)
-    v = spectral_verdict(p, 1e-3, 10.0, friction_slope=slope)
+    slope = friction_slope(OMEGA0, friction=p.friction)
+    v = spectral_verdict(Gains(1e-3, 10.0), params=p, friction_slope=slope)
     lin = sp["linearised"]
     assert lin["friction_slope"] == slope and lin["stable"] is v.stable is False
     assert lin["rightmost"][0] == pytest.approx([v.rightmost.real, abs(v.rightmost.imag)])
@@ -144,7 +144,7 @@ def test_every_shipped_rig_runs_and_uses_its_own_parameters():
     crit = {}
     for name in ("paper", "shallow", "deep"):
         rig = load_rig(name)
-        w_star = critical_omega0(*rig.point.gains, params=rig.params).omega0_critical
+        w_star = critical_omega0(rig.point.gains, params=rig.params).omega0_critical
         res = A.analyze(rig, [0.9 * w_star, 1.1 * w_star], options=opts)
         crit[name] = res.summary.critical["omega0_critical"]
         assert crit[name] == w_star

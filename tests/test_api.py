@@ -154,21 +154,8 @@ NOTEBOOK_PATHS = {"drilltutor", "drilltutor.plots", "drilltutor.exercises", "dri
                   "drilltutor.sharp"}
 
 
-#: imports of the chapters not yet moved to the public places (still to do; any other fails)
-PENDING_IMPORTS = {
-    "04_comparison.ipynb: drilltutor.frequency",
-    "04_comparison.ipynb: drilltutor.lumped",
-    "11_own_string.ipynb: drilltutor.analyze",
-    "11_own_string.ipynb: drilltutor.inline",
-    "11_own_string.ipynb: drilltutor.models",
-    "11_own_string.ipynb: drilltutor.plots.models",
-    "11_own_string.ipynb: drilltutor.practical",
-    "11_own_string.ipynb: drilltutor.rig",
-}
-
-
 def test_notebooks_import_from_a_few_public_places():
     used = {(nb, module) for nb, module, _ in _notebook_imports()}
     outside = sorted(f"{nb}: {module}" for nb, module in used if module not in NOTEBOOK_PATHS)
-    assert not set(outside) - PENDING_IMPORTS, sorted(set(outside) - PENDING_IMPORTS)
+    assert not outside, outside
     assert len(NOTEBOOK_PATHS) <= 8

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
+from drilltutor import Gains
 from drilltutor.cli import main
 
 ERR, OK, EITHER = "error", "ok", "either"
@@ -295,11 +296,11 @@ def _lib_rows():
 
     f32, i64 = np.float32, np.int64
     bad = [
-        ("mu_max kp<0", lambda: P.mu_max(None, -1.0), ValueError, "kp"),
-        ("mu_max kp nan", lambda: P.mu_max(None, math.nan), ValueError, "kp"),
-        ("mu_max kp str", lambda: P.mu_max(None, "1"), TypeError, "kp"),
-        ("mu_max kp complex", lambda: P.mu_max(None, 1e-3 + 1j), TypeError, "kp"),
-        ("mu_max kp bool", lambda: P.mu_max(None, True), TypeError, "kp"),
+        ("mu_max kp<0", lambda: P.mu_max(Gains(kp=-1.0)), ValueError, "kp"),
+        ("mu_max kp nan", lambda: P.mu_max(Gains(kp=math.nan)), ValueError, "kp"),
+        ("mu_max kp str", lambda: P.mu_max(Gains(kp="1")), TypeError, "kp"),
+        ("mu_max kp complex", lambda: P.mu_max(Gains(kp=1e-3 + 1j)), TypeError, "kp"),
+        ("mu_max kp bool", lambda: P.mu_max(Gains(kp=True)), TypeError, "kp"),
         ("check_gains ki=0", lambda: P.check_gains(1e-3, 0.0), ValueError, "ki"),
         ("check_gains ki inf", lambda: P.check_gains(1e-3, math.inf), ValueError, "ki"),
         ("normalize convention", lambda: P.normalize(convention="nope"), ValueError,
@@ -348,12 +349,12 @@ def _lib_rows():
          ValueError, "mu_sb >= mu_cb"),
     ]
     good = [
-        ("mu_max float32", lambda: P.mu_max(None, f32(1e-3))),
-        ("mu_max int64", lambda: P.mu_max(None, i64(0))),
+        ("mu_max float32", lambda: P.mu_max(Gains(kp=f32(1e-3)))),
+        ("mu_max int64", lambda: P.mu_max(Gains(kp=i64(0)))),
         ("check_gains numpy", lambda: P.check_gains(f32(1e-3), i64(10))),
         ("Physical float32", lambda: P.PhysicalParameters(L=f32(2000))),
         ("OperatingPoint numpy", lambda: OperatingPoint(f32(5), i64(0), f32(10))),
-        ("delay_robust int64", lambda: P.delay_robust(None, i64(0))),
+        ("delay_robust int64", lambda: P.delay_robust(Gains(kp=i64(0)))),
     ]
     return bad, good
 

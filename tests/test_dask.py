@@ -36,8 +36,8 @@ def executor():
 
 def test_kpki_map_on_dask_equals_serial(executor):
     kw = dict(mu="mu_max", mu_fraction=0.99, progress=False)  # the paper's Fig. 6 criterion
-    serial = stability_map(KPS, KIS, 2, **kw)
-    remote = stability_map(KPS, KIS, 2, executor=executor, **kw)
+    serial = stability_map(2, KPS, KIS, **kw)
+    remote = stability_map(2, KPS, KIS, executor=executor, **kw)
     assert serial.verdicts.shape == (len(KPS), len(KIS))
     assert np.array_equal(serial.verdicts, remote.verdicts)
     assert np.array_equal(serial.t, remote.t, equal_nan=True)
@@ -46,8 +46,8 @@ def test_kpki_map_on_dask_equals_serial(executor):
 
 
 def test_omega0_sweep_on_dask_equals_serial(executor):
-    serial = sweep_omega0(OMEGA0, SWEEP, progress=False)
-    remote = sweep_omega0(OMEGA0, SWEEP, executor=executor, progress=False)
+    serial = sweep_omega0(OMEGA0, options=SWEEP, progress=False)
+    remote = sweep_omega0(OMEGA0, options=SWEEP, executor=executor, progress=False)
     assert np.array_equal(serial.omega0, remote.omega0)
     assert len(remote.stats) == len(OMEGA0)
     for a, b in zip(serial.stats, remote.stats, strict=True):

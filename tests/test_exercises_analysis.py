@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import drilltutor.exercises as ex
-from drilltutor import kp_delay_bound, mu_max, normalize
+from drilltutor import Gains, kp_delay_bound, mu_max, normalize
 
 P = normalize()
 
@@ -58,16 +58,16 @@ def test_lemma_L():
 def test_mu_max_and_tau0():
     kp = 1e-3
     closed = P.c / 2 * math.log(abs((1 + P.c * (P.g + kp)) / (1 - P.c * (P.g + kp))))
-    _ok(ex.check_mu_max(closed, kp=kp))
-    _bad(ex.check_mu_max(2 * closed, kp=kp))
-    _ok(ex.check_tau0_limit(2 * mu_max(P, kp), kp=kp))
-    _bad(ex.check_tau0_limit(mu_max(P, kp), kp=kp))
+    _ok(ex.check_mu_max(closed, gains=Gains(kp=kp)))
+    _bad(ex.check_mu_max(2 * closed, gains=Gains(kp=kp)))
+    _ok(ex.check_tau0_limit(2 * mu_max(Gains(kp=kp), params=P), gains=Gains(kp=kp)))
+    _bad(ex.check_tau0_limit(mu_max(Gains(kp=kp), params=P), gains=Gains(kp=kp)))
 
 
 def test_theorem1_certificate_is_verified_not_compared():
     from drilltutor import theorem1 as t1
 
-    cert = t1.stability(2, 1e-3, 10.0, params=P)
+    cert = t1.stability(2, Gains(1e-3, 10.0), params=P)
     assert cert.feasible
     _ok(ex.check_theorem1_certificate(cert, N=2))
     # a positive multiple is as valid (the LMIs are homogeneous): verified, not compared
@@ -82,9 +82,9 @@ def test_theorem1_certificate_is_verified_not_compared():
 def test_decay_rate():
     from drilltutor import theorem1 as t1
 
-    mu = t1.decay_rate(1, 1e-3, 10.0, tol=1e-6, params=P).mu
-    _ok(ex.check_decay_rate(mu, N=1, kp=1e-3, ki=10.0))
-    _bad(ex.check_decay_rate(mu_max(P, 1e-3), N=1))  # N = 1 is well below mu_max
+    mu = t1.decay_rate(1, Gains(1e-3, 10.0), tol=1e-6, params=P).mu
+    _ok(ex.check_decay_rate(mu, N=1, gains=Gains(1e-3, 10.0)))
+    _bad(ex.check_decay_rate(mu_max(Gains(kp=1e-3), params=P), N=1))  # N = 1 is well below mu_max
 
 
 def test_cfl_and_diffusion():
@@ -98,9 +98,9 @@ def test_cfl_and_diffusion():
 def test_critical_speed():
     from drilltutor import hopf
 
-    w = hopf.critical_omega0(1e-3, 10.0).omega0_critical
-    _ok(ex.check_critical_omega0(w, kp=1e-3, ki=10.0))
-    _bad(ex.check_critical_omega0(2 * w, kp=1e-3, ki=10.0))
+    w = hopf.critical_omega0(Gains(1e-3, 10.0)).omega0_critical
+    _ok(ex.check_critical_omega0(w, gains=Gains(1e-3, 10.0)))
+    _bad(ex.check_critical_omega0(2 * w, gains=Gains(1e-3, 10.0)))
 
 
 def test_x_bound():
@@ -127,5 +127,5 @@ def test_sector_condition():
 
 
 def test_kp_delay_bound():
-    _ok(ex.check_kp_delay_bound(kp_delay_bound(P)))
-    _bad(ex.check_kp_delay_bound(2.5 * kp_delay_bound(P)))
+    _ok(ex.check_kp_delay_bound(kp_delay_bound(params=P)))
+    _bad(ex.check_kp_delay_bound(2.5 * kp_delay_bound(params=P)))

@@ -9,7 +9,14 @@ import math
 import numpy as np
 import pytest
 
-from drilltutor import FrictionParameters, LumpedParameters, PhysicalParameters, normalize
+from drilltutor import (
+    FrictionParameters,
+    Gains,
+    LumpedParameters,
+    OperatingPoint,
+    PhysicalParameters,
+    normalize,
+)
 from drilltutor.exercises import Feedback
 from drilltutor.exercises import models as ex
 
@@ -82,8 +89,8 @@ def test_equilibrium_twist_closed_form():
     for omega0 in (5.0, 10.0):
         T0 = fr.T0(omega0)
         right = -p.gamma_t * omega0 / (2 * p.c**2) - p.alpha2 / p.alpha1 * (p.c_b * omega0 + T0)
-        assert ex.check_equilibrium_twist(right, omega0=omega0).correct
-        assert not ex.check_equilibrium_twist(-right, omega0=omega0).correct
+        assert ex.check_equilibrium_twist(right, point=OperatingPoint(omega0=omega0)).correct
+        assert not ex.check_equilibrium_twist(-right, point=OperatingPoint(omega0=omega0)).correct
 
 
 def test_resonance_spacing_and_first_resonance():
@@ -95,7 +102,7 @@ def test_resonance_spacing_and_first_resonance():
     for convention, band in (("paper", (2.5, 5.0)), ("consistent", (1.0, 3.0))):
         pc = normalize(convention=convention)
         w = np.linspace(*band, 20001)
-        right = w[np.argmax(np.abs(w * H_DPM(1j * w, pc)))]  # peak of the speed response
+        right = w[np.argmax(np.abs(w * H_DPM(1j * w, params=pc)))]  # peak of the speed response
         assert ex.check_first_resonance(right, convention=convention).correct
         assert not ex.check_first_resonance(1.2 * right, convention=convention).correct
     lp = LumpedParameters()
@@ -107,18 +114,18 @@ def test_mu_max_formula():
     kp = 1e-3
     x = p.c * (p.g + kp)
     right = 0.5 * p.c * math.log(abs((1 + x) / (1 - x)))
-    assert ex.check_mu_max(right, kp=kp).correct
-    assert not ex.check_mu_max(right * 10, kp=kp).correct
-    assert "factor 10" in ex.check_mu_max(right * 10, kp=kp).message
+    assert ex.check_mu_max(right, gains=Gains(kp=kp)).correct
+    assert not ex.check_mu_max(right * 10, gains=Gains(kp=kp)).correct
+    assert "factor 10" in ex.check_mu_max(right * 10, gains=Gains(kp=kp)).message
 
 
 def test_critical_omega0_is_where_the_rightmost_root_crosses():
-    fb_low = ex.rightmost_root_with_slope(5.0)
-    fb_high = ex.rightmost_root_with_slope(10.0)
+    fb_low = ex.rightmost_root_with_slope(OperatingPoint(omega0=5.0))
+    fb_high = ex.rightmost_root_with_slope(OperatingPoint(omega0=10.0))
     assert fb_low.real > 0 > fb_high.real  # unstable at 5 rad/s, stable at 10 rad/s
     # bracket the crossing independently on a grid
     w = np.linspace(5.0, 7.0, 41)
-    re = np.array([ex.rightmost_root_with_slope(x).real for x in w])
+    re = np.array([ex.rightmost_root_with_slope(OperatingPoint(omega0=x)).real for x in w])
     k = np.flatnonzero(re < 0)[0]
     right = 0.5 * (w[k - 1] + w[k])
     assert ex.check_critical_omega0(right).correct

@@ -21,7 +21,7 @@ def ex():
 
 def _first(gamma_t, model, n=20001):
     w = np.logspace(-2, 2, n)
-    d = bode_models(w, normalize(replace(PhysicalParameters(), gamma_t=gamma_t)))[model]
+    d = bode_models(w, params=normalize(replace(PhysicalParameters(), gamma_t=gamma_t)))[model]
     return resonances(d)
 
 

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from drilltutor import DrilltutorError, Filippov, OperatingPoint, SaveAt, hopf, simulate
+from drilltutor import DrilltutorError, Filippov, Gains, OperatingPoint, SaveAt, hopf, simulate
 from drilltutor import practical as pr
 from drilltutor.explorers import design_explorer
 from drilltutor.explorers._design import DESIGN_OPTIONS
@@ -22,10 +22,10 @@ def test_default_frame_states_the_library_bound_and_critical_speed(ex):
     r = ex.respond()
     norm = np.array([np.nan if v is None else v for v in r.frame["data"][0]["y"]], dtype=float)
     assert np.isfinite(norm).all() and norm.min() >= 0
-    b = pr.practical_bound(3, OperatingPoint(5.0, 1e-3, 10.0), DESIGN_OPTIONS)
+    b = pr.practical_bound(3, OperatingPoint(5.0, 1e-3, 10.0), options=DESIGN_OPTIONS)
     assert b.verdict == "feasible"
     assert r.frame["data"][1]["y"] == [pytest.approx(b.X_bound, rel=1e-3)] * 2
-    crit = hopf.critical_omega0(1e-3, 10.0)
+    crit = hopf.critical_omega0(Gains(1e-3, 10.0))
     summary = r.frame["summary"]
     assert f"X<sub>bound</sub> = {b.X_bound:.4g}" in summary
     assert f"{crit.omega0_critical:.2f}" in summary and "lies below it" in summary

@@ -19,9 +19,9 @@ def ex():
 
 def _direct_stick(N, point):
     """The first certified bound of the coarse tau0 search, by direct library calls."""
-    cap = 2.0 * mu_max(normalize(), point.kp)
+    cap = 2.0 * mu_max(point, params=normalize())
     for f in LIVE_TAU0_FRACTIONS:
-        b = practical_bound(N, point, STICK_VALID.replace(tau0=f * cap))
+        b = practical_bound(N, point, options=STICK_VALID.replace(tau0=f * cap))
         if b.verdict == "feasible":
             return b
     return None

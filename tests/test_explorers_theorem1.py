@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from drilltutor import mu_max, normalize
+from drilltutor import Gains, mu_max, normalize
 from drilltutor import spectrum as sp
 from drilltutor import theorem1 as t1
 from drilltutor.errors import DrilltutorError
@@ -28,10 +28,10 @@ def test_default_frame_matches_the_library(ex):
     cert, mm, exact = _bars(r)
     assert all(math.isfinite(v) for v in (cert, mm, exact))
     p = normalize()
-    assert mm == pytest.approx(mu_max(p, 1e-3), rel=1e-3)
-    assert exact == pytest.approx(sp.true_decay_rate(p, 1e-3, 10.0), rel=1e-3)
+    assert mm == pytest.approx(mu_max(Gains(kp=1e-3), params=p), rel=1e-3)
+    assert exact == pytest.approx(sp.true_decay_rate(Gains(1e-3, 10.0), params=p), rel=1e-3)
     width = LIVE_TOL * min(mm, exact)
-    direct = t1.decay_rate(3, 1e-3, 10.0, tol=width, params=p)
+    direct = t1.decay_rate(3, Gains(1e-3, 10.0), tol=width, params=p)
     assert direct.certified
     # the same library search, the same certified rate (to the search's tolerance)
     assert cert == pytest.approx(direct.mu, abs=width)
@@ -52,13 +52,13 @@ def test_off_grid_state_answers(ex):
 def test_unstable_gains_are_not_certified(ex):
     # a large integral gain with a tiny kp: the exact spectrum says unstable here
     kp, ki = 1e-4, 200.0
-    exact = sp.true_decay_rate(normalize(), kp, ki)
+    exact = sp.true_decay_rate(Gains(kp, ki), params=normalize())
     r = ex.respond(N=0, kp=kp, ki=ki)
     cert = _bars(r)[0]
     if exact < 0:
         assert cert == 0.0
         assert "unstable" in r.frame["summary"]
-    verdict = t1.stability(0, kp, ki).verdict
+    verdict = t1.stability(0, Gains(kp, ki)).verdict
     assert verdict in r.frame["summary"]
 
 

@@ -75,7 +75,7 @@ def test_lpm_closed_form_solves_the_two_inertia_model():
 
 @pytest.mark.parametrize("convention", ["paper", "consistent"])
 def test_frequency_H_DPM_matches_the_closed_form(convention):
-    theirs = np.asarray(H_DPM(1j * W, normalize(convention=convention)))
+    theirs = np.asarray(H_DPM(1j * W, params=normalize(convention=convention)))
     assert theirs.shape == W.shape
     assert np.allclose(theirs, dpm_closed_form(W, convention), rtol=1e-9, atol=0)
 

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from drilltutor import friction, hopf, normalize
+from drilltutor import Gains, friction, hopf, normalize
 from drilltutor import spectrum as sp
 
 P0 = normalize()
@@ -15,7 +15,7 @@ P0 = normalize()
 
 @pytest.fixture(scope="module")
 def crit():
-    return hopf.critical_omega0(1e-3, 10.0)
+    return hopf.critical_omega0(Gains(1e-3, 10.0))
 
 
 def test_friction_slope_is_the_derivative_of_T_nl():
@@ -28,15 +28,19 @@ def test_critical_speed_is_a_crossing(crit):
     lo, hi = crit.bracket
     assert crit.status == "crossing" and lo < crit.omega0_critical < hi
     assert hi - lo <= 1e-5 * hi
-    below = sp.spectral_verdict(P0, 1e-3, 10.0, friction_slope=hopf.friction_slope(0.99 * lo))
-    above = sp.spectral_verdict(P0, 1e-3, 10.0, friction_slope=hopf.friction_slope(1.01 * hi))
+    below = sp.spectral_verdict(Gains(1e-3, 10.0), params=P0,
+                                friction_slope=hopf.friction_slope(0.99 * lo))
+    above = sp.spectral_verdict(Gains(1e-3, 10.0), params=P0,
+                                friction_slope=hopf.friction_slope(1.01 * hi))
     assert not below.stable and above.stable
     # a complex pair on the imaginary axis: Delta(i omega*) ~ 0 at the critical slope
     assert abs(crit.crossing.real) < 1e-4 and crit.crossing.imag > 0
     assert crit.frequency_hz == pytest.approx(crit.crossing.imag / (2 * math.pi))
     s = 1j * crit.crossing.imag
-    d = sp.characteristic_function(P0, 1e-3, 10.0, s, friction_slope=crit.slope_critical)
-    ref = sp.characteristic_function(P0, 1e-3, 10.0, s + 0.01, friction_slope=crit.slope_critical)
+    d = sp.characteristic_function(Gains(1e-3, 10.0), s, params=P0,
+                                   friction_slope=crit.slope_critical)
+    ref = sp.characteristic_function(Gains(1e-3, 10.0), s + 0.01, params=P0,
+                                     friction_slope=crit.slope_critical)
     assert abs(d) < 1e-2 * abs(ref)
     # the paper's Omega0 = 5 is below it (linearly unstable equilibrium)
     assert crit.omega0_critical > 5.0
@@ -54,7 +58,7 @@ def test_simulation_changes_behaviour_at_the_critical_speed(crit):
 
 
 def test_unstable_at_every_speed_for_negative_ki():
-    r = hopf.critical_omega0(1e-3, -1.0)
+    r = hopf.critical_omega0(Gains(1e-3, -1.0))
     assert r.status == "unstable at every speed" and math.isnan(r.omega0_critical)
 
 
@@ -80,7 +84,7 @@ def test_bad_input():
     with pytest.raises(ValueError, match="omega0"):
         hopf.friction_slope(0.0)
     with pytest.raises(ValueError, match="kp"):
-        hopf.critical_omega0(-1.0, 10.0)
+        hopf.critical_omega0(Gains(-1.0, 10.0))
     with pytest.raises(ValueError, match="omega0s"):
         hopf.basin(1e-3, 10.0, [-1.0], [0.1])
     with pytest.raises(ValueError, match="cells"):

@@ -252,14 +252,14 @@ def test_complex_and_wrong_typed_input_is_rejected():
 
 def test_equilibrium_and_initial_kinds_take_points():
     pt = OperatingPoint(omega0=7.0, ki=5.0)
-    eq = equilibrium(P, pt)
+    eq = equilibrium(pt, params=P)
     ic = ic_perturbed(P, pt, 0.0)
     x = np.linspace(0, 1, 11)
     px, ptv, z = ic.on_grid(x)
     assert np.allclose(px, eq.phi_x(x)) and np.allclose(ptv, 7.0)
     assert tuple(z) == (eq.z1, eq.z2)
     with pytest.raises(ParameterError, match="ki"):
-        equilibrium(P, OperatingPoint(ki=0.0))
+        equilibrium(OperatingPoint(ki=0.0), params=P)
 
 
 def test_sweep_on_a_spawned_process_pool_matches_serial():
@@ -269,10 +269,10 @@ def test_sweep_on_a_spawned_process_pool_matches_serial():
     from drilltutor.models import SweepOptions, sweep_omega0
 
     opts = SweepOptions(t_end=30.0, scheme=Filippov(cells=20), batch_size=2)
-    serial = sweep_omega0([3.0, 6.0, 25.0], opts)
+    serial = sweep_omega0([3.0, 6.0, 25.0], options=opts)
     ctx = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(1, mp_context=ctx) as ex:
-        pooled = sweep_omega0([3.0, 6.0, 25.0], opts, executor=ex)
+        pooled = sweep_omega0([3.0, 6.0, 25.0], options=opts, executor=ex)
     for name in ("z1_max", "z1_min", "period", "stuck_fraction"):
         assert np.array_equal(serial.column(name), pooled.column(name), equal_nan=True)
     assert all(np.array_equal(a, b) for a, b in zip(serial.peaks, pooled.peaks, strict=True))

@@ -5,6 +5,7 @@ import math
 
 import pytest
 
+from drilltutor import Gains
 from drilltutor.parameters import (
     FrictionParameters,
     LumpedParameters,
@@ -63,32 +64,34 @@ def test_normalize_rejects_bad_input():
 
 
 def test_mu_max_from_unrounded_values():
-    assert round(mu_max(normalize(), 1e-3), 5) == 7.73e-3
+    assert round(mu_max(Gains(kp=1e-3), params=normalize()), 5) == 7.73e-3
 
 
 def test_mu_max_matches_closed_form_small_gain_expansion():
     p = normalize()
     a = p.c * (p.g + 1e-3)
-    assert mu_max(p, 1e-3) == pytest.approx(p.c * (a + a**3 / 3 + a**5 / 5), rel=1e-9)
+    assert mu_max(Gains(kp=1e-3), params=p) == pytest.approx(p.c * (a + a**3 / 3 + a**5 / 5),
+                                                             rel=1e-9)
 
 
 def test_kp_delay_bound_is_g_tilde():
     p = normalize()
-    assert round(kp_delay_bound(p), 4) == 2.1e-3
-    assert kp_delay_bound(p) == pytest.approx(p.g)
-    assert delay_robust(p, 0.5 * p.g) and not delay_robust(p, 1.5 * p.g)
+    assert round(kp_delay_bound(params=p), 4) == 2.1e-3
+    assert kp_delay_bound(params=p) == pytest.approx(p.g)
+    assert delay_robust(Gains(kp=0.5 * p.g), params=p) and not delay_robust(Gains(kp=1.5 * p.g),
+                                                                            params=p)
 
 
 def test_kp_delay_bound_when_cg_exceeds_one():
     p = normalize(convention="consistent")  # c g ~ 6.7 > 1
     assert p.c * p.g > 1
-    assert kp_delay_bound(p) == pytest.approx(1.0 / p.c)
+    assert kp_delay_bound(params=p) == pytest.approx(1.0 / p.c)
 
 
 @pytest.mark.parametrize("kp", [math.nan, math.inf])
 def test_mu_max_rejects_non_finite_gain(kp):
     with pytest.raises(ValueError, match="kp"):
-        mu_max(normalize(), kp)
+        mu_max(Gains(kp=kp), params=normalize())
 
 
 def test_check_gains():

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
-from drilltutor import hopf, region
+from drilltutor import Gains, hopf, region
 from drilltutor.plots import analysis as pa
 from drilltutor.plots._style import SIZES, WIDTH
 
@@ -32,7 +32,7 @@ def fractions():
 
 @pytest.fixture(scope="module")
 def critical():
-    return hopf.critical_omega0(1e-3, 10.0)
+    return hopf.critical_omega0(Gains(1e-3, 10.0))
 
 
 def _texts(fig: Figure) -> list[str]:

@@ -33,6 +33,6 @@ def test_lumped_bode_and_bifurcation_figures():
     data = bode_models(w)
     fig = pl.bode_figure(data, fn=lambda s: H_DPM(s))
     assert len(fig.axes) == 2 and _finite_lines(fig)
-    sweep = sweep_omega0(np.array([4.0, 8.0]), SweepOptions(scheme=Filippov(20), t_end=6.0),
-                         progress=False)
+    sweep = sweep_omega0(np.array([4.0, 8.0]),
+                         options=SweepOptions(scheme=Filippov(20), t_end=6.0), progress=False)
     assert isinstance(pl.bifurcation_figure(sweep), Figure)

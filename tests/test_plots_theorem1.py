@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from matplotlib.figure import Figure
 
+from drilltutor import Gains
 from drilltutor.plots import theorem1 as pl
 from drilltutor.theorem1 import stability
 
@@ -31,7 +32,7 @@ def test_energy_and_hierarchy_figures():
 
 
 def test_certificate_figure():
-    cert = stability(1, 1e-3, 10.0)
+    cert = stability(1, Gains(1e-3, 10.0))
     assert cert.verdict == "feasible"
     fig = pl.certificate_figure(cert, mu=0.0)
     assert "feasible" in fig.axes[0].get_title()

@@ -8,7 +8,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from drilltutor import normalize
+from drilltutor import Gains, normalize
 from drilltutor.friction import T_nl
 from drilltutor.legendre import gauss_nodes, shifted_legendre_all
 from drilltutor.operating import OperatingPoint
@@ -42,12 +42,12 @@ _POINT_KEYS = ("kp", "ki", "omega0")
 def _bound(N=5, base=PRINTED_OPTIMAL, **kw):
     """practical_bound with the point's and the options' fields given as keywords."""
     pt = {k: kw.pop(k) for k in _POINT_KEYS if k in kw}
-    return practical_bound(N, POINT.replace(**pt) if pt else POINT, base.replace(**kw))
+    return practical_bound(N, POINT.replace(**pt) if pt else POINT, options=base.replace(**kw))
 
 
 @pytest.fixture(scope="module")
 def pm3():
-    return build_practical(None, KP, KI, 3, OMEGA0)
+    return build_practical(3, OperatingPoint(omega0=OMEGA0, kp=KP, ki=KI))
 
 
 @pytest.fixture(scope="module")
@@ -109,7 +109,7 @@ def test_rigorous_bound_is_an_exact_identity_along_the_pde(N):
     without sector terms.  Any slip in Theta_bar, in the alpha2 term or in the handling of
     the integral term under tau0 breaks the identity.
     """
-    pm = build_practical(None, KP, KI, N, OMEGA0)
+    pm = build_practical(N, OperatingPoint(omega0=OMEGA0, kp=KP, ki=KI))
     m = pm.m
     P, S1, S2, R1, R2, Q = _random_decision(m.n_Z)
     tau0, v_max = 0.37, 3.0
@@ -259,7 +259,7 @@ def test_corollary2_not_feasible_when_theorem1_fails():
 def test_tau0_at_or_beyond_2mu_max_is_not_feasible():
     from drilltutor.parameters import mu_max
 
-    b = _bound(3, tau0=2.05 * mu_max(normalize(), KP))
+    b = _bound(3, tau0=2.05 * mu_max(Gains(kp=KP), params=normalize()))
     assert b.verdict != "feasible"
 
 
@@ -301,10 +301,11 @@ def test_bound_curve_order_and_executor():
     from concurrent.futures import ThreadPoolExecutor
 
     vals = [5.0, 10.0]
-    serial = bound_curve("ki", vals, N=1, options=PAPER.replace(tau0=0.006), progress=False)
+    serial = bound_curve(1, parameter="ki", values=vals, options=PAPER.replace(tau0=0.006),
+                         progress=False)
     with ThreadPoolExecutor(max_workers=1) as ex:
-        par = bound_curve("ki", vals, N=1, options=PAPER.replace(tau0=0.006), progress=False,
-                          executor=ex)
+        par = bound_curve(1, parameter="ki", values=vals, options=PAPER.replace(tau0=0.006),
+                          progress=False, executor=ex)
     assert serial.values == (5.0, 10.0)
     np.testing.assert_allclose(serial.x_bound, par.x_bound, rtol=1e-6)
     assert serial.verdicts == par.verdicts
@@ -334,9 +335,9 @@ def test_bad_input(kwargs, exc, word):
 
 def test_bound_curve_bad_parameter():
     with pytest.raises(ValueError, match="parameter"):
-        bound_curve("gamma", [1.0], progress=False)
+        bound_curve(parameter="gamma", values=[1.0], progress=False)
     with pytest.raises(ValueError, match="values"):
-        bound_curve("ki", [], progress=False)
+        bound_curve(parameter="ki", values=[], progress=False)
 
 
 def test_typo_study_derived_entry_matches_the_bound():
@@ -460,7 +461,7 @@ def test_figure_data_quick_bestKp_and_bad_name():
 def test_order_zero_certified_where_a_certificate_exists():
     """N = 0 was "inconclusive" (Clarabel stopped at "inaccurate" under the fixed absolute
     margin); the scaled solve certifies it, by the paper's LMI and the stick-valid one."""
-    pm0 = build_practical(None, KP, KI, 0, OMEGA0)
+    pm0 = build_practical(0, OperatingPoint(omega0=OMEGA0, kp=KP, ki=KI))
     info, cert = solve_practical(pm0, 1e-3, PAPER)
     assert info["verdict"] == "feasible" and info["status"] == "optimal"
     assert all(v > 0 for v in info["margins"].values())
@@ -468,7 +469,7 @@ def test_order_zero_certified_where_a_certificate_exists():
     raw = verify_certificate(pm0, cert, form="printed", sectors="paper")
     assert all(v > 0 for v in raw.values())
     assert 2e4 < info["X"] < 5e4
-    b = practical_bound(0, POINT, STICK_VALID)
+    b = practical_bound(0, POINT, options=STICK_VALID)
     assert b.verdict == "feasible" and math.isfinite(b.X_bound)
 
 
@@ -479,7 +480,7 @@ def test_bound_does_not_depend_on_the_units_at_order_one():
     tau0 = 0.00734903082210558
     xs = []
     for unit in (1e3, None, 1e5):
-        pm = build_practical(None, KP, KI, 1, OMEGA0, torque_unit=unit)
+        pm = build_practical(1, OperatingPoint(omega0=OMEGA0, kp=KP, ki=KI), torque_unit=unit)
         for v in (1.0, 1e4, 1e8):
             info, _ = solve_practical(pm, tau0, PAPER.replace(v_max=v))
             assert info["verdict"] == "feasible"
@@ -492,10 +493,10 @@ def test_ki_limit_with_fixed_tau0_is_sharp_and_monotone():
     """With tau0 = 0.0153 the certificates grow monotonically in ki and stop once: the
     unscaled solve lost them already at ki = 15.5 (and read the limit as 15.2-15.6)."""
     opts = PAPER.replace(tau0=0.0153)
-    xs = [practical_bound(5, POINT.replace(ki=ki), opts) for ki in (15.0, 15.3, 15.5)]
+    xs = [practical_bound(5, POINT.replace(ki=ki), options=opts) for ki in (15.0, 15.3, 15.5)]
     assert [b.verdict for b in xs] == ["feasible"] * 3
     assert xs[0].X_bound < xs[1].X_bound < xs[2].X_bound
-    above = practical_bound(5, POINT.replace(ki=15.7), opts)
+    above = practical_bound(5, POINT.replace(ki=15.7), options=opts)
     assert above.verdict != "feasible" and math.isinf(above.X_bound)
 
 
@@ -506,9 +507,9 @@ def test_presets_and_numbers_of_the_book():
 
     assert PAPER.form == "printed" and STICK_VALID.form == "rigorous"
     assert BoundOptions().form == "rigorous"  # the one default form
-    b = practical_bound(5, None, PRINTED_OPTIMAL)
+    b = practical_bound(5, None, options=PRINTED_OPTIMAL)
     assert b.verdict == "feasible" and b.X_bound == pytest.approx(1006.2, rel=1e-3)
-    s = practical_bound(5, None, STICK_VALID)
+    s = practical_bound(5, None, options=STICK_VALID)
     assert s.verdict == "feasible" and s.X_bound == pytest.approx(177.6, rel=1e-3)
     assert s.X_bound == pytest.approx(s.x_bound_H) and s.stick_gap <= 1e-6
     assert s.delay_robust is True
@@ -519,17 +520,17 @@ def test_real_types_accepted_and_options_validated():
     from drilltutor.practical import BoundOptions
 
     pt = OperatingPoint(omega0=np.float32(5.0), kp=np.float64(1e-3), ki=np.int64(10))
-    a = practical_bound(np.int64(1), pt, PAPER.replace(tau0=np.float32(0.006)))
+    a = practical_bound(np.int64(1), pt, options=PAPER.replace(tau0=np.float32(0.006)))
     b = _bound(1, tau0=0.006)
     assert a.X_bound == pytest.approx(b.X_bound, rel=1e-6)
     with pytest.raises(ParameterError, match="margin"):
         BoundOptions(margin=0.5)
     with pytest.raises(TypeError, match="options"):
-        practical_bound(1, None, {"tau0": 0.006})
+        practical_bound(1, None, options={"tau0": 0.006})
 
 
 def test_huge_order_refused_with_the_estimate():
     from drilltutor.errors import ResourceLimitError
 
     with pytest.raises(ResourceLimitError, match="memory"):
-        practical_bound(1000, None, PAPER)
+        practical_bound(1000, None, options=PAPER)

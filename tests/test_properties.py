@@ -18,6 +18,7 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 from scipy.integrate import trapezoid
 
+from drilltutor import Gains
 from drilltutor.parameters import normalize
 
 P = normalize()
@@ -46,13 +47,13 @@ def _run(params, omega0, kp, ki, ic, t_end, cells, *, linear, amplitude=0.1, pro
 def _exact_rate(kp, ki):
     from drilltutor.spectrum import spectral_verdict
 
-    return spectral_verdict(P, kp, ki).decay_rate
+    return spectral_verdict(Gains(kp, ki), params=P).decay_rate
 
 
 def _certified_rate(kp, ki, N):
     from drilltutor.theorem1 import decay_rate
 
-    return decay_rate(N, kp, ki, form="rigorous").mu
+    return decay_rate(N, Gains(kp, ki), form="rigorous").mu
 
 
 # --------------------------------------------------------------------------- properties

@@ -174,7 +174,7 @@ def test_rig_explorer_frames_come_from_the_rig():
     from drilltutor.hopf import critical_omega0
 
     deep = load_rig("deep")
-    w_star = critical_omega0(*deep.point.gains, params=deep.params).omega0_critical
+    w_star = critical_omega0(deep.point.gains, params=deep.params).omega0_critical
     below = rig_frame("deep", 0.8 * w_star)
     above = rig_frame("deep", 1.5 * w_star, kp_factor=1.0, ki_factor=1.0)
     assert "linearised at" in below["summary"] and " unstable " in below["summary"]

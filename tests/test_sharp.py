@@ -31,7 +31,7 @@ N_TEST = 3  # small order: the tests check correctness, the benchmark checks N =
 def pm():
     from drilltutor.practical import build_practical
 
-    return build_practical(None, PAPER.kp, PAPER.ki, N_TEST, PAPER.omega0)
+    return build_practical(N_TEST, PAPER)
 
 
 @pytest.fixture(scope="module")
@@ -77,7 +77,7 @@ def test_bound_above_simulated_attractor_paper_point(shifted, attractor5):
 
 
 def test_key_inequality_along_trajectory(pm, shifted):
-    tr = lyapunov_along(pm, shifted.certificate, PAPER, ic="large", t_end=120.0)
+    tr = lyapunov_along(PAPER, pm, shifted.certificate, ic="large", t_end=120.0)
     assert tr.V[0] > tr.v_max  # starts outside the certified level set
     assert tr.residual < 1e-3  # dV/dt + tau0 (V - V_max) <= 0 up to discretisation
     assert tr.V[-1] < tr.v_max  # and enters it
@@ -97,7 +97,7 @@ def test_bound_above_attractor_sweep(omega0):
 def test_friction_facts_hold_along_simulation(pm):
     opts = ModeOptions(shift=True, lure=True)
     for ic in ("rest", "large"):
-        worst = mode_facts_along(pm, opts, PAPER, ic=ic, t_end=100.0)
+        worst = mode_facts_along(PAPER, pm, opts, ic=ic, t_end=100.0)
         assert max(worst.values()) < 1e-9, worst
 
 

@@ -28,7 +28,7 @@ OPTS = NestedOptions()
 def pm():
     from drilltutor.practical import build_practical
 
-    return build_practical(None, PAPER.kp, PAPER.ki, N_TEST, PAPER.omega0)
+    return build_practical(N_TEST, PAPER)
 
 
 @pytest.fixture(scope="module")
@@ -72,8 +72,8 @@ def test_bound_above_simulated_attractor(nested):
 def test_second_inequality_inside_first_level_set(pm, nested):
     c = nested.certificate
     for ic in ("large", "rest"):
-        t1 = lyapunov_along(pm, c.first, PAPER, ic=ic, t_end=150.0)
-        t2 = lyapunov_along(pm, c.second, PAPER, ic=ic, t_end=150.0)
+        t1 = lyapunov_along(PAPER, pm, c.first, ic=ic, t_end=150.0)
+        t2 = lyapunov_along(PAPER, pm, c.second, ic=ic, t_end=150.0)
         inside = (t1.V[1:] <= t1.v_max) & (t1.V[:-1] <= t1.v_max)
         assert np.any(inside)
         dV = np.diff(t2.V) / np.diff(t2.t)

@@ -7,6 +7,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
+from drilltutor import Gains
 from drilltutor.errors import ParameterError
 from drilltutor.operating import OperatingPoint
 from drilltutor.sharp import (
@@ -31,7 +32,7 @@ OPTS = SlopeOptions()
 def pm():
     from drilltutor.practical import build_practical
 
-    return build_practical(None, PAPER.kp, PAPER.ki, N_TEST, PAPER.omega0)
+    return build_practical(N_TEST, PAPER)
 
 
 @pytest.fixture(scope="module")
@@ -73,12 +74,12 @@ def test_bound_above_simulated_attractor(slope):
 def test_filter_facts_hold_along_simulation(pm):
     opts = SlopeOptions(poles=(0.05, 0.5, 5.0), torque_poles=(0.05, 2.0))
     for ic in ("rest", "perturbed", "large"):
-        worst = slope_facts_along(pm, opts, PAPER, ic=ic, t_end=100.0)
+        worst = slope_facts_along(PAPER, pm, opts, ic=ic, t_end=100.0)
         assert max(worst.values()) < 1e-9, (ic, worst)
 
 
 def test_key_inequality_along_trajectory(pm, slope):
-    tr = slope_lyapunov_along(pm, slope.certificate, PAPER, ic="large", t_end=120.0)
+    tr = slope_lyapunov_along(PAPER, pm, slope.certificate, ic="large", t_end=120.0)
     assert tr.V[0] > tr.v_max
     assert tr.residual < 1e-3
     assert tr.V[-1] < tr.v_max
@@ -108,15 +109,16 @@ def test_torque_filters_certificate(pm):
     opts = SlopeOptions(poles=(0.05,), torque_poles=(0.05, 0.5))
     from drilltutor.parameters import mu_max, normalize
 
-    status, cert = solve_slope(pm, 0.97 * 2.0 * mu_max(normalize(), PAPER.kp), opts)
+    status, cert = solve_slope(pm, 0.97 * 2.0 * mu_max(Gains(kp=PAPER.kp), params=normalize()),
+                               opts)
     assert status == "optimal"
     assert min(verify_slope(pm, cert, opts).values()) > 0
     assert cert.Pa.shape[0] == pm.m.n_Z + 3
     rho = radius_slope(pm, cert)["rho"]
     att = simulated_attractor(PAPER, t_end=240.0, ics=("rest", "large"))
     assert att.worst < rho
-    tr = slope_lyapunov_along(pm, cert, PAPER, ic="large", t_end=120.0)
+    tr = slope_lyapunov_along(PAPER, pm, cert, ic="large", t_end=120.0)
     assert tr.residual < 1e-3 and tr.V[-1] < tr.v_max
     # the box is a fact about the applied torque: checked along a trajectory, not by the LMI
-    worst = slope_facts_along(pm, opts, PAPER, ic="large", t_end=100.0)
+    worst = slope_facts_along(PAPER, pm, opts, ic="large", t_end=100.0)
     assert worst["torque box[a=0.05]"] <= 1e-12

@@ -273,7 +273,7 @@ def test_ki_zero_allowed_from_rest_without_energy():
 # --------------------------------------------------------------------------- equilibrium
 def test_equilibrium_meets_the_pde_and_boundary_conditions():
     om, kp, ki = 5.0, 1e-3, 10.0
-    eq = equilibrium(P, _point(om, kp, ki))
+    eq = equilibrium(_point(om, kp, ki), params=P)
     T0 = float(T_nl(om, P.friction))
     # phi_xx = gamma_t phi_t / c^2 (interior), top BC, bottom z1' = 0
     x = np.linspace(0, 1, 5)
@@ -355,7 +355,7 @@ def test_agrees_with_method_of_lines(case):
     """Short horizon (8 s) containing, for the nonlinear case, stick and slip phases."""
     om, kp, ki, A = 5.0, 1e-3, 10.0, 0.1
     linear = case == "linear"
-    eq = equilibrium(P, _point(om, kp, ki))
+    eq = equilibrium(_point(om, kp, ki), params=P)
     nodes = 401
     x = np.linspace(0, 1, nodes)
     phi0 = (1 + A * np.sin(x)) * eq.phi(x)
@@ -399,7 +399,7 @@ def test_gamma_zero_matches_neutral_delay_form(linear):
     p0 = dataclasses.replace(P, gamma_t=0.0)
     om, kp, ki, A = 10.0, 1e-3, 10.0, 0.2  # no stick phase within 6 s
     ic = ic_perturbed(p0, _point(om, kp, ki), A)
-    eq = equilibrium(p0, _point(om, kp, ki))
+    eq = equilibrium(_point(om, kp, ki), params=p0)
 
     def chi(xv, sign):
         xv = np.asarray(xv, dtype=float)
@@ -565,9 +565,9 @@ def test_sweep_uses_batches_and_executor():
     opts = SweepOptions(
         model=TorsionalModel(P), t_end=90.0, scheme=Filippov(cells=20), batch_size=2
     )
-    a = sweep_omega0([4.0, 6.0, 30.0], opts)
+    a = sweep_omega0([4.0, 6.0, 30.0], options=opts)
     with ThreadPoolExecutor(max_workers=1) as ex:
-        b = sweep_omega0([4.0, 6.0, 30.0], opts, executor=ex)
+        b = sweep_omega0([4.0, 6.0, 30.0], options=opts, executor=ex)
     assert np.allclose(a.column("z1_max"), b.column("z1_max"))
     assert len(a.peaks) == 3
     assert list(a.oscillating) == [True, True, False]

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from drilltutor import Gains
 from drilltutor.models import (
     DIVERGENCE_BOUND,
     Filippov,
@@ -41,7 +42,7 @@ def test_stable_loop_at_equilibrium_is_not_diverged(scheme, linear, ki):
         pytest.skip("the paper's explicit scheme is itself unstable once ki dt >> 1 (z2 grows "
                     "by a factor of about -27 a step at ki = 1e4): a true divergence")
     pt = OperatingPoint(omega0=5.0, kp=5.0, ki=ki)
-    eq = equilibrium(P, pt)
+    eq = equilibrium(pt, params=P)
     if ki < 1e-3:
         assert abs(eq.z2) > DIVERGENCE_BOUND  # the case the absolute test got wrong
     r = simulate(pt, ic="equilibrium", model=TorsionalModel(P, linear=linear), scheme=scheme,
@@ -91,7 +92,7 @@ def test_shape_methods_refuse_an_increasing_friction_law(method):
 def test_shape_check_guards_the_solver_entry_too():
     from drilltutor.practical import build_practical
 
-    pm = build_practical(INCREASING, PT5.kp, PT5.ki, 2, PT5.omega0)
+    pm = build_practical(2, PT5, params=INCREASING)
     with pytest.raises(AssumptionError):
         sharp.solve_modes(pm, 0.01, sharp.ModeOptions())
 
@@ -168,14 +169,14 @@ def nan_solver(monkeypatch):
 def test_nan_answer_of_theorem1_is_inconclusive(nan_solver):
     from drilltutor.theorem1 import stability
 
-    c = stability(2, 1e-3, 10.0)
+    c = stability(2, Gains(1e-3, 10.0))
     assert c.verdict == "inconclusive" and c.status == "optimal_nonfinite"
 
 
 def test_nan_answer_of_theorem2_is_inconclusive(nan_solver):
     from drilltutor.practical import STICK_VALID, practical_bound
 
-    b = practical_bound(2, PT5, STICK_VALID.replace(tau0=0.01))
+    b = practical_bound(2, PT5, options=STICK_VALID.replace(tau0=0.01))
     assert b.verdict == "inconclusive" and not np.isfinite(b.x_bound_H)
 
 

@@ -8,7 +8,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 import pytest
 
-from drilltutor import PhysicalParameters, mu_max, normalize
+from drilltutor import Gains, PhysicalParameters, mu_max, normalize
 from drilltutor import theorem1 as t1
 
 P0 = normalize()
@@ -34,7 +34,7 @@ def test_identity_other_parameters():
 @pytest.mark.parametrize("reading", ["defTheo", "appendix"])
 def test_identity_printed_D_fails(reading):
     """The printed D_N (c M_N, -gamma_t/2; ell as in eq:defTheo or the Appendix) is wrong."""
-    m = t1.build_matrices(P0, 1e-3, 10.0, 3)
+    m = t1.build_matrices(3, Gains(1e-3, 10.0), params=P0)
     chk = t1.lyapunov_identity(P0, 1e-3, 10.0, 3, D=t1.printed_D_N(m, reading))
     assert chk.rel_error > 1e-3
     assert chk.dZ_error > 1e-3
@@ -46,25 +46,25 @@ def test_defTheo_reading_differs_only_by_factor_c_when_undamped():
     """With gamma_t = 0 the eq:defTheo reading is c times the derived M_N, for every N."""
     p = normalize(PhysicalParameters(gamma_t=0.0))
     for N in (1, 4):
-        m = t1.build_matrices(p, 1e-3, 10.0, N)
+        m = t1.build_matrices(N, Gains(1e-3, 10.0), params=p)
         np.testing.assert_allclose(t1.printed_D_N(m)[2:], m.c * m.D_N[2:], atol=1e-12)
         assert not np.allclose(t1.printed_D_N(m, "appendix")[2:], m.c * m.D_N[2:])
 
 
 def test_printed_D_equals_derived_after_undoing_typos():
     """The printed D_N differs from ours only by the three stated slips."""
-    m = t1.build_matrices(P0, 1e-3, 10.0, 2)
+    m = t1.build_matrices(2, Gains(1e-3, 10.0), params=P0)
     Dp = t1.printed_D_N(m)
     assert not np.allclose(Dp, m.D_N)
     # N = 0, gamma_t = 0: ell = 0 and the damping term vanishes; only the factor c remains
     p = normalize(PhysicalParameters(gamma_t=0.0))
-    m0 = t1.build_matrices(p, 1e-3, 10.0, 0)
+    m0 = t1.build_matrices(0, Gains(1e-3, 10.0), params=p)
     Dp0 = t1.printed_D_N(m0)
     np.testing.assert_allclose(Dp0[2:], m0.c * m0.D_N[2:], atol=1e-14)
 
 
 def test_stability_nominal_feasible_and_verified():
-    cert = t1.stability(3, 1e-3, 10.0, params=P0)
+    cert = t1.stability(3, Gains(1e-3, 10.0), params=P0)
     assert cert.verdict == "feasible"
     assert cert.status == "optimal"
     assert cert.margins["theta"] < 0
@@ -79,14 +79,15 @@ def test_stability_nominal_feasible_and_verified():
 def test_stability_infeasible_beyond_mu_max():
     """eq:alphamax is necessary for the LMI: 2 mu_max is infeasible (both forms)."""
     for form in t1.FORMS:
-        cert = t1.stability(2, 1e-3, 10.0, mu=2 * mu_max(P0, 1e-3), form=form, params=P0)
+        cert = t1.stability(2, Gains(1e-3, 10.0), mu=2 * mu_max(Gains(kp=1e-3), params=P0),
+                            form=form, params=P0)
         assert cert.verdict == "infeasible"
         assert cert.t < 0
 
 
 def test_forms_agree_at_mu_zero():
-    a = t1.stability(1, 1e-3, 10.0, form="rigorous", params=P0)
-    b = t1.stability(1, 1e-3, 10.0, form="printed", params=P0)
+    a = t1.stability(1, Gains(1e-3, 10.0), form="rigorous", params=P0)
+    b = t1.stability(1, Gains(1e-3, 10.0), form="printed", params=P0)
     assert math.isclose(a.t, b.t, rel_tol=1e-5)
 
 
@@ -136,44 +137,44 @@ def _vdot_plus(params, m, cert, mu, p, q, z1, z2):
 
 def test_decay_rate_hierarchy_and_bounds():
     """mu(N) is nondecreasing in N (rem:hierarchy) and the rigorous mu stays below mu_max."""
-    mus = [t1.decay_rate(N, 1e-3, 10.0, params=P0, tol=1e-6).mu for N in (0, 1, 2)]
+    mus = [t1.decay_rate(N, Gains(1e-3, 10.0), params=P0, tol=1e-6).mu for N in (0, 1, 2)]
     assert mus[0] > 0
     assert mus[0] <= mus[1] + 1e-6 <= mus[2] + 2e-6
-    assert mus[2] < mu_max(P0, 1e-3)
+    assert mus[2] < mu_max(Gains(kp=1e-3), params=P0)
 
 
 def test_decay_rate_result_certified_and_bracketed():
-    r = t1.decay_rate(1, 1e-3, 10.0, params=P0, tol=1e-6)
+    r = t1.decay_rate(1, Gains(1e-3, 10.0), params=P0, tol=1e-6)
     assert r.certified and r.certificate.feasible
     assert math.isclose(r.certificate.mu, r.mu)
     lo, hi = r.bracket
     assert lo == r.mu and 0 < hi - lo <= 1e-6
-    assert not t1.stability(1, 1e-3, 10.0, mu=hi, params=P0).feasible
+    assert not t1.stability(1, Gains(1e-3, 10.0), mu=hi, params=P0).feasible
 
 
 def test_decay_rate_cap_mu_max():
-    r = t1.decay_rate(0, 1e-3, 10.0, params=P0, tol=1e-6, cap="mu_max")
-    r2 = t1.decay_rate(0, 1e-3, 10.0, params=P0, tol=1e-6)
+    r = t1.decay_rate(0, Gains(1e-3, 10.0), params=P0, tol=1e-6, cap="mu_max")
+    r2 = t1.decay_rate(0, Gains(1e-3, 10.0), params=P0, tol=1e-6)
     assert abs(r.mu - r2.mu) < 2e-6
-    assert r.bracket[1] <= mu_max(P0, 1e-3)
+    assert r.bracket[1] <= mu_max(Gains(kp=1e-3), params=P0)
 
 
 def test_printed_form_at_least_rigorous():
     """eq:thetaMu is weaker than the rigorous form (it drops 2 mu int chi^T W chi - Bessel)."""
-    a = t1.decay_rate(1, 1e-3, 10.0, params=P0, tol=1e-6, form="printed").mu
-    b = t1.decay_rate(1, 1e-3, 10.0, params=P0, tol=1e-6, form="rigorous").mu
+    a = t1.decay_rate(1, Gains(1e-3, 10.0), params=P0, tol=1e-6, form="printed").mu
+    b = t1.decay_rate(1, Gains(1e-3, 10.0), params=P0, tol=1e-6, form="rigorous").mu
     assert a >= b - 1e-6
 
 
 def test_stability_map_serial_and_executor():
     kps, kis = [1e-3, 5e-3], [1.0, 10.0]
-    m1 = t1.stability_map(kps, kis, 1, params=P0, progress=False)
+    m1 = t1.stability_map(1, kps, kis, params=P0, progress=False)
     with ThreadPoolExecutor(max_workers=1) as ex:
-        m2 = t1.stability_map(kps, kis, 1, params=P0, executor=ex, progress=False)
+        m2 = t1.stability_map(1, kps, kis, params=P0, executor=ex, progress=False)
     assert m1.verdicts.shape == (2, 2)
     assert (m1.verdicts == m2.verdicts).all()
     assert m1.feasible.all()
-    m3 = t1.stability_map([1e-3], [10.0], 1, params=P0, mu="mu_max", mu_fraction=2.0,
+    m3 = t1.stability_map(1, [1e-3], [10.0], params=P0, mu="mu_max", mu_fraction=2.0,
                           progress=False)
     assert m3.verdicts[0, 0] == "infeasible"
 
@@ -200,16 +201,17 @@ def test_map_worker_picklable():
 def test_bad_input(kwargs, exc):
     args = {"kp": 1e-3, "ki": 10.0, "N": 1, "mu": 0.0, "form": "rigorous"} | kwargs
     with pytest.raises(exc):
-        t1.stability(**args, params=P0)
+        gains = Gains(args.pop("kp"), args.pop("ki"))
+        t1.stability(args.pop("N"), gains, **args, params=P0)
 
 
 def test_bad_input_sweeps():
     with pytest.raises(ValueError, match="tol"):
-        t1.decay_rate(1, 1e-3, 10.0, params=P0, tol=0.0)
+        t1.decay_rate(1, Gains(1e-3, 10.0), params=P0, tol=0.0)
     with pytest.raises(ValueError, match="mu"):
-        t1.stability_map([1e-3], [1.0], 1, params=P0, mu="fast", progress=False)
+        t1.stability_map(1, [1e-3], [1.0], params=P0, mu="fast", progress=False)
     with pytest.raises(ValueError, match="ki"):
-        t1.stability_map([1e-3], [0.0], 1, params=P0, progress=False)
+        t1.stability_map(1, [1e-3], [0.0], params=P0, progress=False)
 
 
 def test_printed_corollary_unsound_rigorous_sound():
@@ -219,9 +221,9 @@ def test_printed_corollary_unsound_rigorous_sound():
     from drilltutor import spectrum as sp
 
     und = normalize(PhysicalParameters(gamma_t=0.0))
-    true_rate = sp.true_decay_rate(und, 1e-3, 0.1, im_max=60.0)
-    printed = t1.decay_rate(3, 1e-3, 0.1, params=und, tol=1e-6, form="printed").mu
-    rigorous = t1.decay_rate(3, 1e-3, 0.1, params=und, tol=1e-6, form="rigorous").mu
+    true_rate = sp.true_decay_rate(Gains(1e-3, 0.1), params=und, im_max=60.0)
+    printed = t1.decay_rate(3, Gains(1e-3, 0.1), params=und, tol=1e-6, form="printed").mu
+    rigorous = t1.decay_rate(3, Gains(1e-3, 0.1), params=und, tol=1e-6, form="rigorous").mu
     assert printed > 1.5 * true_rate
     assert rigorous <= true_rate
     assert rigorous > 0.9 * true_rate  # and it is nearly tight here
@@ -230,7 +232,7 @@ def test_printed_corollary_unsound_rigorous_sound():
 def test_parametric_gain_basis_reproduces_scaled_matrices():
     """The DPP assembly (affine in the gain monomials) equals T_Z^{-1} D_N T and G_N T."""
     for kp, ki in [(0.02, 100.0), (0.0, 0.3), (1e-3, -7.0)]:
-        m = t1.build_matrices(P0, kp, ki, 3)
+        m = t1.build_matrices(3, Gains(kp, ki), params=P0)
         b = t1._gain_basis(m)
         tau = t1._scale(m.c, ki)
         T = np.diag([1.0, tau] + [1.0] * (m.n_xi - 2))
@@ -246,7 +248,7 @@ def test_resolve_with_new_gains_matches_fresh_problem():
     lmi = t1.Theorem1LMI(P0, 1e-3, 10.0, 2)
     for kp, ki in [(0.02, 100.0), (0.0, 0.5)]:
         a = lmi.solve(0.001, kp=kp, ki=ki)
-        b = t1.stability(2, kp, ki, mu=0.001, params=P0)
+        b = t1.stability(2, Gains(kp, ki), mu=0.001, params=P0)
         assert a.verdict == b.verdict == "feasible"
         assert math.isclose(a.t, b.t, rel_tol=1e-5)
         assert (a.kp, a.ki) == (kp, ki)
@@ -290,18 +292,18 @@ def test_decay_rate_mu_start_zero_refused_not_hung():
     from drilltutor.errors import ParameterError
 
     with pytest.raises(ParameterError, match="mu_start"):
-        t1.decay_rate(1, 1e-3, 10.0, params=P0, search=t1.DecaySearch(mu_start=0.0))
+        t1.decay_rate(1, Gains(1e-3, 10.0), params=P0, search=t1.DecaySearch(mu_start=0.0))
     with pytest.raises(ParameterError, match="max_solves"):
-        t1.decay_rate(1, 1e-3, 10.0, params=P0, tol=1e-9,
+        t1.decay_rate(1, Gains(1e-3, 10.0), params=P0, tol=1e-9,
                       search=t1.DecaySearch(max_solves=4))
 
 
 def test_gains_of_any_real_type():
-    a = t1.stability(np.int64(1), np.float32(1e-3), np.int64(10), params=P0)
-    b = t1.stability(1, float(np.float32(1e-3)), 10.0, params=P0)
+    a = t1.stability(np.int64(1), Gains(np.float32(1e-3), np.int64(10)), params=P0)
+    b = t1.stability(1, Gains(float(np.float32(1e-3)), 10.0), params=P0)
     assert a.verdict == b.verdict == "feasible" and a.t == b.t
     assert type(a.kp) is float and type(a.N) is int
-    r = t1.decay_rate(np.int64(0), np.float64(1e-3), np.float32(10.0), params=P0, tol=1e-4)
+    r = t1.decay_rate(np.int64(0), Gains(np.float64(1e-3), np.float32(10.0)), params=P0, tol=1e-4)
     assert r.certified
 
 
@@ -313,22 +315,22 @@ def test_huge_order_refused_before_building():
 
     t = time.perf_counter()
     with pytest.raises(ResourceLimitError, match="memory"):
-        t1.stability(1000, 1e-3, 10.0)
+        t1.stability(1000, Gains(1e-3, 10.0))
     with pytest.raises(ResourceLimitError, match="take about"):
-        t1.stability(1000, 1e-3, 10.0, limits=Limits(memory_bytes=2.0**60))
+        t1.stability(1000, Gains(1e-3, 10.0), limits=Limits(memory_bytes=2.0**60))
     assert time.perf_counter() - t < 2.0
     with pytest.raises(ResourceLimitError):
-        t1.stability_map([1e-3], [1.0], 1000, progress=False)
+        t1.stability_map(1000, [1e-3], [1.0], progress=False)
 
 
 def test_delay_robust_flag():
     """Above the small-delay bound (kp > g~, the paper's Section IV-C) the verdict holds
     for the delay-free model only: the certificate says so."""
-    assert t1.stability(1, 1e-3, 10.0, params=P0).delay_robust is True
-    above = t1.stability(1, 0.01, 10.0, params=P0)
+    assert t1.stability(1, Gains(1e-3, 10.0), params=P0).delay_robust is True
+    above = t1.stability(1, Gains(0.01, 10.0), params=P0)
     assert above.feasible and above.delay_robust is False
     assert above.as_dict()["delay_robust"] is False
-    assert t1.decay_rate(0, 0.01, 10.0, params=P0, tol=1e-4).delay_robust is False
+    assert t1.decay_rate(0, Gains(0.01, 10.0), params=P0, tol=1e-4).delay_robust is False
 
 
 def test_table_iv_numbers():
@@ -336,7 +338,7 @@ def test_table_iv_numbers():
     printed = [0.874, 4.239, 7.311, 7.592, 7.730]
     rigorous = [0.874, 4.227, 7.280, 7.557, 7.708]
     for form, ref in (("printed", printed), ("rigorous", rigorous)):
-        got = [1e3 * t1.decay_rate(N, 1e-3, 10.0, params=P0, tol=1e-7, cap="mu_max",
+        got = [1e3 * t1.decay_rate(N, Gains(1e-3, 10.0), params=P0, tol=1e-7, cap="mu_max",
                                    form=form).mu for N in (0, 1, 2, 3, 6)]
         np.testing.assert_allclose(got, ref, atol=6e-4)
 
@@ -344,7 +346,7 @@ def test_table_iv_numbers():
 def test_certificate_is_the_core_type():
     from drilltutor import lmi
 
-    cert = t1.stability(1, 1e-3, 10.0, params=P0)
+    cert = t1.stability(1, Gains(1e-3, 10.0), params=P0)
     assert isinstance(cert, lmi.Certificate)
     assert cert.verdict in lmi.VERDICTS and "Theorem 1" in cert.certifies
     assert isinstance(cert.variables, lmi.LyapunovValues)
@@ -354,8 +356,8 @@ def test_certificate_is_the_core_type():
 def test_decay_rate_secant_half_the_solves_of_bisection(N, kp, ki):
     """The secant search on the margin t*(mu) certifies the bisection's rate (within tol) in
     at most half its solves; both count their solves in the result."""
-    a = t1.decay_rate(N, kp, ki, params=P0, tol=1e-7)
-    b = t1.decay_rate(N, kp, ki, params=P0, tol=1e-7, search=t1.DecaySearch("bisection"))
+    a = t1.decay_rate(N, Gains(kp, ki), params=P0, tol=1e-7)
+    b = t1.decay_rate(N, Gains(kp, ki), params=P0, tol=1e-7, search=t1.DecaySearch("bisection"))
     assert a.method == "secant" and b.method == "bisection"
     assert a.certified and a.certificate.feasible and math.isclose(a.certificate.mu, a.mu)
     assert abs(a.mu - b.mu) <= 1e-7
@@ -365,8 +367,8 @@ def test_decay_rate_secant_half_the_solves_of_bisection(N, kp, ki):
 
 
 def test_decay_rate_secant_with_cap():
-    a = t1.decay_rate(2, 1e-3, 10.0, params=P0, tol=1e-7, cap="mu_max")
-    b = t1.decay_rate(2, 1e-3, 10.0, params=P0, tol=1e-7, cap="mu_max",
+    a = t1.decay_rate(2, Gains(1e-3, 10.0), params=P0, tol=1e-7, cap="mu_max")
+    b = t1.decay_rate(2, Gains(1e-3, 10.0), params=P0, tol=1e-7, cap="mu_max",
                       search=t1.DecaySearch("bisection"))
     assert abs(a.mu - b.mu) <= 1e-7 and a.iterations <= b.iterations / 2
-    assert a.bracket[1] <= mu_max(P0, 1e-3)
+    assert a.bracket[1] <= mu_max(Gains(kp=1e-3), params=P0)

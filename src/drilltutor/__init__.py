@@ -5,8 +5,9 @@ Drilling Pipe under Friction with a PI-Controller*.
 
 The public API, by layer (each layer imports only from those before it):
 
-* foundation: :class:`OperatingPoint`, :data:`PAPER_POINT`, :class:`Limits`,
-  :func:`map_jobs`, the errors (:class:`DrilltutorError`, :class:`ParameterError`, ...),
+* foundation: :class:`OperatingPoint`, :data:`PAPER_POINT`, :class:`Gains`, :data:`PAPER_GAINS`,
+  :class:`Limits`, :func:`map_jobs`, the errors (:class:`DrilltutorError`,
+  :class:`ParameterError`, ...),
   the paper's printed numbers :data:`PRINTED` and labels :func:`ref`;
 * parameters: :class:`PhysicalParameters`, :class:`FrictionParameters`,
   :class:`LumpedParameters`, :func:`normalize`, :func:`mu_max`, :func:`kp_delay_bound`;

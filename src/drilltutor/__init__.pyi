@@ -32,8 +32,11 @@ from .models import TorsionalModel as TorsionalModel
 from .models import equilibrium as equilibrium
 from .models import simulate as simulate
 from .models import sweep_omega0 as sweep_omega0
+from .operating import PAPER_GAINS as PAPER_GAINS
 from .operating import PAPER_POINT as PAPER_POINT
+from .operating import Gains as Gains
 from .operating import OperatingPoint as OperatingPoint
+from .operating import as_gains as as_gains
 from .operating import as_point as as_point
 from .paper import LABELS as LABELS
 from .paper import PRINTED as PRINTED

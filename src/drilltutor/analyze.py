@@ -63,6 +63,7 @@ import numpy as np
 
 from . import validate
 from .errors import ParameterError, ParameterTypeError
+from .operating import Gains
 from .parallel import map_jobs
 from .rig import Rig, load_rig
 
@@ -252,7 +253,7 @@ def _rightmost(p, verdict, count: int) -> list[list[float]]:
 
     roots = [complex(z) for z in verdict.roots if z.imag >= -1e-12]
     if len(roots) < count:
-        box = rightmost_roots(p, verdict.kp, verdict.ki, im_max=60.0,
+        box = rightmost_roots(Gains(verdict.kp, verdict.ki), params=p, im_max=60.0,
                               friction_slope=verdict.friction_slope)
         roots += [complex(z) for z in box.roots if z.imag >= -1e-12]
     out: list[complex] = []
@@ -265,7 +266,7 @@ def _rightmost(p, verdict, count: int) -> list[list[float]]:
 def _verdict(p, kp: float, ki: float, slope: float = 0.0):
     from .spectrum import spectral_verdict
 
-    return spectral_verdict(p, kp, ki, friction_slope=slope)
+    return spectral_verdict(Gains(kp, ki), params=p, friction_slope=slope)
 
 
 def _summary(rig: Rig, opts: AnalyzeOptions) -> RigSummary:
@@ -275,12 +276,12 @@ def _summary(rig: Rig, opts: AnalyzeOptions) -> RigSummary:
 
     p, (kp, ki) = rig.params, rig.point.gains
     v = _verdict(p, kp, ki)
-    cert = stability(opts.N, kp, ki, params=p)
-    rate = decay_rate(opts.N, kp, ki, tol=opts.decay_tol, cap="mu_max", params=p)
-    crit = critical_omega0(kp, ki, params=p)
+    cert = stability(opts.N, Gains(kp, ki), params=p)
+    rate = decay_rate(opts.N, Gains(kp, ki), tol=opts.decay_tol, cap="mu_max", params=p)
+    crit = critical_omega0(Gains(kp, ki), params=p)
     return RigSummary(
-        mu_max=mu_max(p, kp), kp_delay_bound=kp_delay_bound(p),
-        delay_robust=bool(delay_robust(p, kp)),
+        mu_max=mu_max(Gains(kp=kp), params=p), kp_delay_bound=kp_delay_bound(params=p),
+        delay_robust=bool(delay_robust(Gains(kp=kp), params=p)),
         spectrum={"stable": v.stable, "decay_rate": v.decay_rate,
                   "rightmost": _rightmost(p, v, opts.count), "chain_abscissa": v.chain},
         theorem1={"verdict": cert.verdict, "decay_rate": rate.mu, "certified": rate.certified,
@@ -335,8 +336,8 @@ def _set_point(rig: Rig, omega0: float, opts: AnalyzeOptions) -> SetPointResult:
     from .models import equilibrium
 
     p, (kp, ki) = rig.params, rig.point.gains
-    eq = equilibrium(p, rig.point.replace(omega0=omega0))
-    slope = friction_slope(omega0, p.friction)
+    eq = equilibrium(rig.point.replace(omega0=omega0), params=p)
+    slope = friction_slope(omega0, friction=p.friction)
     v = _verdict(p, kp, ki, slope)
     lin = _verdict(p, kp, ki) if v.stable else v
     freq = abs(lin.rightmost.imag) / (2 * math.pi)

@@ -72,7 +72,9 @@ def H_DPM_normalized(
     return a1 * lam / den
 
 
-def H_DPM(s: ArrayLike, params: NormalizedParameters | None = None) -> NDArray[np.complex128]:
+def H_DPM(
+    s: ArrayLike, *, params: NormalizedParameters | None = None
+) -> NDArray[np.complex128]:
     """``Phi(L) / u1`` in rad / (N m): ``u_scale * H_DPM_normalized``.
 
     Parameters
@@ -201,6 +203,7 @@ def bode_from_response(response: ArrayLike, omega: ArrayLike, name: str = "H") -
 
 def bode_models(
     omega: ArrayLike | None = None,
+    *,
     params: NormalizedParameters | None = None,
     lp: LumpedParameters | None = None,
 ) -> dict[str, BodeData]:
@@ -223,8 +226,8 @@ def bode_models(
     p = as_normalized(params)
     w = np.logspace(-2, 2, 20001) if omega is None else np.asarray(omega, dtype=float)
     return {
-        "DPM": bode(lambda s: H_DPM(s, p), w, "H_DPM"),
-        "LPM": bode(lambda s: H_LPM(s, lp), w, "H_LPM"),
+        "DPM": bode(lambda s: H_DPM(s, params=p), w, "H_DPM"),
+        "LPM": bode(lambda s: H_LPM(s, lp=lp), w, "H_LPM"),
         "LPM2": bode(lambda s: H_LPM2(s, lp), w, "H_LPM2"),
     }
 

@@ -32,7 +32,7 @@ from numpy.typing import NDArray
 from . import validate as _v
 from .errors import ParameterError
 from .friction import FrictionLaw
-from .operating import OperatingPoint
+from .operating import Gains, OperatingPoint, as_gains
 from .parallel import map_jobs
 from .parameters import FrictionParameters, NormalizedParameters, as_normalized
 from .spectrum import spectral_verdict
@@ -48,7 +48,7 @@ __all__ = [
 ]
 
 
-def friction_slope(omega0: float, friction: FrictionParameters | None = None) -> float:
+def friction_slope(omega0: float, *, friction: FrictionParameters | None = None) -> float:
     """Slope ``T_nl'(Omega0)`` of the nonlinear friction of the paper's Eq. (2), ``Omega0 > 0``.
 
     Parameters
@@ -112,13 +112,12 @@ class CriticalSpeed:
 
 
 def _stable_at(p: NormalizedParameters, kp: float, ki: float, omega0: float) -> bool:
-    slope = friction_slope(omega0, p.friction)
-    return spectral_verdict(p, kp, ki, friction_slope=slope, locate=False).stable
+    slope = friction_slope(omega0, friction=p.friction)
+    return spectral_verdict(Gains(kp, ki), params=p, friction_slope=slope, locate=False).stable
 
 
 def critical_omega0(
-    kp: float,
-    ki: float,
+    gains: Gains | OperatingPoint | None = None,
     *,
     params: NormalizedParameters | None = None,
     omega_max: float = 60.0,
@@ -128,8 +127,9 @@ def critical_omega0(
 
     Parameters
     ----------
-    kp, ki
-        PI gains of the paper's Eq. (9) (``kp >= 0``, ``ki != 0``).
+    gains
+        PI gains of the paper's Eq. (9) (``kp >= 0``, ``ki != 0``): :class:`~drilltutor.Gains`
+        or an :class:`~drilltutor.OperatingPoint` (its gains); ``None``: the paper's.
     params
         Normalised parameters (``None``: the paper's Table III).
     omega_max
@@ -142,11 +142,12 @@ def critical_omega0(
     CriticalSpeed
     """
     p = as_normalized(params)
-    kp, ki = _v.nonnegative("kp", kp), _v.finite("ki", ki)
+    gains = as_gains(gains)
+    kp, ki = gains
     hi = _v.positive("omega_max", omega_max)
     xtol = _v.in_range("xtol", xtol, 1e-12, 0.1)
     nan = math.nan
-    limit = spectral_verdict(p, kp, ki, locate=False)  # Omega0 -> infinity: slope -> 0
+    limit = spectral_verdict(gains, params=p, locate=False)  # Omega0 -> infinity: slope -> 0
     if not limit.stable:
         return CriticalSpeed(kp, ki, nan, nan, (nan, nan), complex(nan, nan), 0.0,
                              "unstable at every speed", ())
@@ -175,10 +176,12 @@ def critical_omega0(
             break
         mid = 0.5 * (lo + hi)
         lo, hi = (lo, mid) if _stable_at(p, kp, ki, mid) else (mid, hi)
-    below = spectral_verdict(p, kp, ki, friction_slope=friction_slope(lo, p.friction))
+    below = spectral_verdict(gains, params=p,
+                             friction_slope=friction_slope(lo, friction=p.friction))
     cross = complex(below.rightmost.real, abs(below.rightmost.imag))
     return CriticalSpeed(kp, ki, 0.5 * (lo + hi), cross.imag / (2 * math.pi), (lo, hi), cross,
-                         friction_slope(0.5 * (lo + hi), p.friction), "crossing", tuple(scan))
+                         friction_slope(0.5 * (lo + hi), friction=p.friction), "crossing",
+                         tuple(scan))
 
 
 @dataclass(frozen=True)
@@ -205,7 +208,7 @@ class CriticalMap:
 def _critical_job(job: tuple) -> tuple[float, float, str]:
     """One cell of :func:`critical_map` (module level: picklable for a process pool)."""
     params, kp, ki = job
-    r = critical_omega0(kp, ki, params=params)
+    r = critical_omega0(Gains(kp, ki), params=params)
     return r.omega0_critical, r.frequency_hz, r.status
 
 
@@ -364,5 +367,5 @@ def basin(
     boundary = np.array([amp[~row].min() if (~row).any() else np.nan for row in conv])
     rest = _simulate_runs(p, om, kp, ki, "rest", 0.0, t_end, cells)
     from_rest = np.array([(r[0] < tol or r[0] < 0.5 * r[4]) and r[1] == 0 for r in rest])
-    crit = critical_omega0(kp, ki, params=p).omega0_critical
+    crit = critical_omega0(Gains(kp, ki), params=p).omega0_critical
     return Basin(kp, ki, om, amp, conv, dev, norm0, boundary, from_rest, crit, t_end, cells)

@@ -175,7 +175,7 @@ def lpm_poles(lp: LumpedParameters | None = None) -> NDArray[np.complex128]:
     return r[np.argsort(np.abs(r))]
 
 
-def H_LPM(s: ArrayLike, lp: LumpedParameters | None = None) -> NDArray[np.complex128]:
+def H_LPM(s: ArrayLike, *, lp: LumpedParameters | None = None) -> NDArray[np.complex128]:
     """``H_LPM(s)`` in rad / (N m).
 
     Parameters

@@ -29,6 +29,7 @@ from typing import Literal
 
 from . import validate
 from .errors import ParameterError, ParameterTypeError
+from .operating import Gains, OperatingPoint, as_gains
 
 Convention = Literal["paper", "consistent"]
 CONVENTIONS: tuple[str, ...] = ("paper", "consistent")
@@ -353,15 +354,17 @@ def as_normalized(params: NormalizedParameters | None) -> NormalizedParameters:
     return params
 
 
-def mu_max(params: NormalizedParameters | None = None, kp: float = 1e-3) -> float:
+def mu_max(gains: Gains | OperatingPoint | None = None, *,
+           params: NormalizedParameters | None = None) -> float:
     """Maximum decay rate allowed by the neutral structure, the paper's Eq. (23).
 
     Parameters
     ----------
+    gains
+        The PI gains (:class:`~drilltutor.Gains` or an :class:`~drilltutor.OperatingPoint`;
+        ``None``: the paper's); only ``kp`` enters.
     params
         Normalised parameters (default: the paper's, Table III).
-    kp
-        Proportional gain, finite and ``>= 0`` (the paper's Eq. (9)).
 
     Returns
     -------
@@ -370,7 +373,7 @@ def mu_max(params: NormalizedParameters | None = None, kp: float = 1e-3) -> floa
         ``c (g + kp) = 1`` (the reflection at the top vanishes).
     """
     params = as_normalized(params)
-    kp = validate.nonnegative("kp", kp)
+    kp = as_gains(gains).kp
     c = params.c
     a = c * (params.g + kp)
     if a == 1.0:
@@ -378,7 +381,7 @@ def mu_max(params: NormalizedParameters | None = None, kp: float = 1e-3) -> floa
     return 0.5 * c * math.log(abs((1.0 + a) / (1.0 - a)))
 
 
-def kp_delay_bound(params: NormalizedParameters | None = None) -> float:
+def kp_delay_bound(*, params: NormalizedParameters | None = None) -> float:
     """Largest ``kp`` robust to small delays in the loop (the paper's Section IV-C).
 
     Parameters
@@ -397,15 +400,17 @@ def kp_delay_bound(params: NormalizedParameters | None = None) -> float:
     return (abs(1.0 + c * g) - abs(1.0 - c * g)) / (2.0 * c)
 
 
-def delay_robust(params: NormalizedParameters | None, kp: float) -> bool:
+def delay_robust(gains: Gains | OperatingPoint | None = None, *,
+                 params: NormalizedParameters | None = None) -> bool:
     """Whether the loop is robust to small delays (the paper's Section IV-C).
 
     Parameters
     ----------
+    gains
+        The PI gains (:class:`~drilltutor.Gains` or an :class:`~drilltutor.OperatingPoint`;
+        ``None``: the paper's); only ``kp`` enters.
     params
         Normalised parameters (``None``: the paper's).
-    kp
-        Proportional gain, finite and ``>= 0``.
 
     Returns
     -------
@@ -413,6 +418,6 @@ def delay_robust(params: NormalizedParameters | None, kp: float) -> bool:
         Hale's condition ``|1 - c g| / |1 + c g| + 2 |c kp| / |1 + c g| < 1``.
     """
     params = as_normalized(params)
-    kp = validate.nonnegative("kp", kp)
+    kp = as_gains(gains).kp
     c, g = params.c, params.g
     return abs(1 - c * g) / abs(1 + c * g) + 2 * abs(c * kp) / abs(1 + c * g) < 1.0

@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 
 from . import validate as _v
 from .errors import ParameterError
+from .operating import Gains
 from .parallel import map_jobs
 from .parameters import NormalizedParameters, as_normalized
 from .spectrum import spectral_verdict
@@ -89,7 +90,7 @@ def _lmi_row(job: tuple) -> list[str]:
     from . import theorem1 as t1
 
     params, N, form, mu, kp, kis = job
-    m = t1.stability_map([kp], list(kis), N, mu=mu, form=form, params=params, progress=False)
+    m = t1.stability_map(N, [kp], list(kis), mu=mu, form=form, params=params, progress=False)
     return [str(v) for v in m.verdicts[0]]
 
 
@@ -98,7 +99,7 @@ def _exact_row(job: tuple) -> list[bool]:
     params, mu, kp, kis = job
     out = []
     for ki in kis:
-        v = spectral_verdict(params, kp, ki, locate=mu > 0)
+        v = spectral_verdict(Gains(kp, ki), params=params, locate=mu > 0)
         out.append(bool(v.stable and (mu == 0 or v.decay_rate >= mu)))
     return out
 

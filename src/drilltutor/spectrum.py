@@ -64,6 +64,7 @@ from ._roots import _count_sym, _locate
 from ._roots import count_roots as count_roots
 from ._roots import find_roots as find_roots
 from .errors import ParameterError, ResourceLimitError, SolverError
+from .operating import Gains, OperatingPoint, as_gains
 from .parameters import (
     NormalizedParameters,
     as_normalized,
@@ -99,11 +100,10 @@ def _cosh_sinhc(lam2: NDArray[np.complex128]) -> tuple[NDArray, NDArray]:
 
 
 def characteristic_function(
-    params: NormalizedParameters | None,
-    kp: float,
-    ki: float,
+    gains: Gains | OperatingPoint | None,
     s: ArrayLike,
     *,
+    params: NormalizedParameters | None = None,
     delay: float = 0.0,
     gamma_t: float | None = None,
     delay_on: str = "both",
@@ -113,12 +113,13 @@ def characteristic_function(
 
     Parameters
     ----------
-    params
-        Normalised parameters (``None``: the paper's Table III).
-    kp, ki
-        PI gains of the paper's Eq. (9).
+    gains
+        PI gains of the paper's Eq. (9): :class:`~drilltutor.Gains` or an
+        :class:`~drilltutor.OperatingPoint` (its gains); ``None``: the paper's.
     s
         Points of the complex plane.
+    params
+        Normalised parameters (``None``: the paper's Table III).
     delay, delay_on
         Delay of the controller (the paper's Section IV-C): ``delay_on="both"`` delays the
         whole output ``kp phi_t(0) + ki z2``, ``"proportional"`` only the ``kp`` channel.
@@ -133,6 +134,14 @@ def characteristic_function(
     numpy.ndarray
         ``Delta(s)``, complex, the shape of ``s``.
     """
+    kp, ki = as_gains(gains)
+    return _characteristic_function(params, kp, ki, s, delay=delay, gamma_t=gamma_t,
+                                    delay_on=delay_on, friction_slope=friction_slope)
+
+
+def _characteristic_function(params, kp, ki, s, *, delay=0.0, gamma_t=None, delay_on="both",
+                             friction_slope=0.0):
+    """:func:`characteristic_function` with the gains as two floats (the internal form)."""
     p = as_normalized(params)
     kp, ki = check_gains(kp, ki)
     h = _v.nonnegative("delay", delay)
@@ -164,9 +173,9 @@ def chain_abscissa(params: NormalizedParameters | None, kp: float) -> float:
     Returns
     -------
     float
-        ``-mu_max(params, kp) - gamma_t / 2`` (the paper's Eq. (23)).
+        ``-mu_max(kp) - gamma_t / 2`` (the paper's Eq. (23)).
     """
-    return -mu_max(as_normalized(params), kp) - 0.5 * as_normalized(params).gamma_t
+    return -mu_max(Gains(kp=kp), params=as_normalized(params)) - 0.5 * as_normalized(params).gamma_t
 
 
 def _scaled(p: NormalizedParameters, kp: float, ki: float, beta: float, s: NDArray):
@@ -225,10 +234,9 @@ class SpectrumResult:
 
 
 def rightmost_roots(
-    params: NormalizedParameters | None,
-    kp: float,
-    ki: float,
+    gains: Gains | OperatingPoint | None = None,
     *,
+    params: NormalizedParameters | None = None,
     re_min: float = -0.6,
     re_max: float = 3.0,
     im_max: float = 120.0,
@@ -246,7 +254,7 @@ def rightmost_roots(
 
     Parameters
     ----------
-    params, kp, ki, friction_slope
+    gains, params, friction_slope
         As in :func:`characteristic_function`.
     re_min, re_max, im_max : float
         The box ``[re_min, re_max] x [-im_max, im_max]`` (``re_min < re_max``, ``im_max > 0``).
@@ -258,7 +266,7 @@ def rightmost_roots(
     SpectrumResult
         The roots, the count and the decay rate.
     """
-    p, (kp, ki) = as_normalized(params), check_gains(kp, ki)
+    p, (kp, ki) = as_normalized(params), check_gains(*as_gains(gains))
     for name, v in (("re_min", re_min), ("re_max", re_max), ("im_max", im_max)):
         _v.finite(name, v)
     if not (re_min < re_max and im_max > 0):
@@ -268,7 +276,7 @@ def rightmost_roots(
     slope = _v.finite("friction_slope", friction_slope)
 
     def f(z):
-        return characteristic_function(p, kp, ki, z, friction_slope=slope)
+        return _characteristic_function(p, kp, ki, z, friction_slope=slope)
     count = count_roots(f, box)
     spu = seeds_per_unit
     for _ in range(4):
@@ -377,10 +385,9 @@ class SpectralVerdict:
 
 
 def spectral_verdict(
-    params: NormalizedParameters | None,
-    kp: float,
-    ki: float,
+    gains: Gains | OperatingPoint | None = None,
     *,
+    params: NormalizedParameters | None = None,
     friction_slope: float = 0.0,
     locate: bool = True,
 ) -> SpectralVerdict:
@@ -389,8 +396,11 @@ def spectral_verdict(
 
     Parameters
     ----------
-    params, kp, ki
-        Normalised parameters (``None``: the paper's); PI gains (``kp >= 0``, ``ki != 0``).
+    gains
+        The PI gains (:class:`~drilltutor.Gains` or an :class:`~drilltutor.OperatingPoint`;
+        ``None``: the paper's), ``ki != 0``.
+    params
+        Normalised parameters (``None``: the paper's).
     friction_slope
         Slope of the friction law at the equilibrium speed, added to the bottom damping.
     locate
@@ -401,7 +411,7 @@ def spectral_verdict(
     -------
     SpectralVerdict
     """
-    p, (kp, ki) = as_normalized(params), check_gains(kp, ki)
+    p, (kp, ki) = as_normalized(params), check_gains(*as_gains(gains))
     slope = _v.finite("friction_slope", friction_slope)
     chain = chain_abscissa(p, kp)
     sigma = -min(0.01, 0.25 * -chain) if math.isfinite(chain) else -0.01
@@ -412,7 +422,7 @@ def spectral_verdict(
     fn = functools.partial(_scaled, p, kp, ki, (p.c_b + slope) * p.alpha2)
 
     def f(z):
-        return characteristic_function(p, kp, ki, z, friction_slope=slope)
+        return _characteristic_function(p, kp, ki, z, friction_slope=slope)
 
     count, box = _count_sym(fn, (sigma, R * 1.01, -R * 1.017, R * 1.017))
     stable = count == 0
@@ -428,8 +438,9 @@ def spectral_verdict(
     if roots.size:
         rightmost = complex(roots[0])
     elif locate and count == 0:
-        left = rightmost_roots(p, kp, ki, re_min=max(chain, sigma - 1.0) - 0.05, re_max=sigma,
-                               im_max=60.0, seeds_per_unit=1.0, friction_slope=slope)
+        left = rightmost_roots(Gains(kp, ki), params=p, re_min=max(chain, sigma - 1.0) - 0.05,
+                               re_max=sigma, im_max=60.0, seeds_per_unit=1.0,
+                               friction_slope=slope)
         rightmost = complex(left.roots[0]) if left.roots.size else complex(chain, math.nan)
     else:
         rightmost = complex(math.nan, math.nan)
@@ -441,10 +452,9 @@ def spectral_verdict(
 
 
 def true_decay_rate(
-    params: NormalizedParameters | None,
-    kp: float,
-    ki: float,
+    gains: Gains | OperatingPoint | None = None,
     *,
+    params: NormalizedParameters | None = None,
     friction_slope: float = 0.0,
     im_max: float | None = None,
 ) -> float:
@@ -453,7 +463,7 @@ def true_decay_rate(
 
     Parameters
     ----------
-    params, kp, ki, friction_slope
+    gains, params, friction_slope
         As in :func:`spectral_verdict`.
     im_max : float or None
         Ignored.
@@ -464,7 +474,7 @@ def true_decay_rate(
         The decay rate of :func:`spectral_verdict`.
     """
     del im_max
-    return spectral_verdict(params, kp, ki, friction_slope=friction_slope).decay_rate
+    return spectral_verdict(gains, params=params, friction_slope=friction_slope).decay_rate
 
 
 def chebyshev_eigenvalues(
@@ -573,7 +583,8 @@ def delayed_abscissa(
         raise ParameterError(f"delay must be > 0, got {delay}")
 
     def f(z):
-        return characteristic_function(p, kp, ki, z, delay=h, gamma_t=gamma_t, delay_on=delay_on)
+        return _characteristic_function(p, kp, ki, z, delay=h, gamma_t=gamma_t,
+                                        delay_on=delay_on)
 
     boxes = [(re_min, re_max, 0.0, im_low), (re_min, re_max, 0.5 * math.pi / h, 1.5 * math.pi / h)]
     roots = np.concatenate([find_roots(f, b, seeds_per_unit=1.0) for b in boxes])

@@ -322,7 +322,8 @@ def explore_bound_gains(
     Parameters
     ----------
     curves
-        ``{value: BoundCurve}``, e.g. ``{kp: practical.bound_curve("ki", kis, kp=kp)}``;
+        ``{value: BoundCurve}``, e.g. ``{kp: practical.bound_curve(5, OperatingPoint(kp=kp),
+                                                                   parameter="ki", values=kis)}``;
         the heavy LMI work happens there, not here.
     key
         What the mapping's keys are (the slider): ``"kp"``, ``"ki"``, ``"omega0"``, ``"N"``.

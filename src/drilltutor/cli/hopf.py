@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from ..operating import Gains
 from ._common import add_gains
 
 
@@ -11,7 +12,7 @@ def _hopf(args: argparse.Namespace) -> dict:
     from ..hopf import critical_omega0
     from ..parameters import normalize
 
-    r = critical_omega0(args.kp, args.ki, params=normalize(convention=args.convention))
+    r = critical_omega0(Gains(args.kp, args.ki), params=normalize(convention=args.convention))
     out = r.as_dict()
     del out["scan"]
     out["_table"] = [["quantity", "value"], ["status", r.status],

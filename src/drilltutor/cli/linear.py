@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 
+from ..operating import Gains
 from ..parameters import normalize
 from ._common import add_gains, add_order
 
@@ -28,7 +29,7 @@ def _warning_rows(delay_robust: bool) -> list[list[str]]:
 def _stability(args: argparse.Namespace) -> dict:
     from .. import theorem1 as t1
 
-    cert = t1.stability(args.N, args.kp, args.ki, mu=args.mu, form=args.form,
+    cert = t1.stability(args.N, Gains(args.kp, args.ki), mu=args.mu, form=args.form,
                         params=_params(args))
     out = cert.as_dict()
     table = [["quantity", "value"], ["verdict", cert.verdict], ["status", cert.status],
@@ -53,9 +54,9 @@ def _decay_rate(args: argparse.Namespace) -> dict:
     from ..parameters import mu_max
 
     params = _params(args)
-    r = t1.decay_rate(args.N, args.kp, args.ki, tol=args.tol, cap=_cap(args.cap),
+    r = t1.decay_rate(args.N, Gains(args.kp, args.ki), tol=args.tol, cap=_cap(args.cap),
                       form=args.form, params=params)
-    mm = mu_max(params, args.kp)
+    mm = mu_max(Gains(kp=args.kp), params=params)
     return {
         "mu": r.mu, "bracket": list(r.bracket), "iterations": r.iterations,
         "certified": r.certified, "form": r.form, "N": r.N, "kp": args.kp, "ki": args.ki,

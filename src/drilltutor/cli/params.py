@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from ..operating import Gains
 from ._common import add_convention
 
 _PRINTED_KEYS = ("c_t", "c_a", "alpha1", "beta1", "alpha2", "beta2", "g", "h")
@@ -22,9 +23,9 @@ def _run(args: argparse.Namespace) -> dict:
     values = params.as_dict()
     fr = params.friction
     derived = {
-        "mu_max": mu_max(params, kp),
-        "kp_delay_bound": kp_delay_bound(params),
-        "delay_robust": delay_robust(params, kp),
+        "mu_max": mu_max(Gains(kp=kp), params=params),
+        "kp_delay_bound": kp_delay_bound(params=params),
+        "delay_robust": delay_robust(Gains(kp=kp), params=params),
         "T0": T0(omega0, fr),
         "T_min": T_min(fr),
         "T_max": T_max(fr),

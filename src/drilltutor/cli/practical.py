@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 
+from ..operating import Gains
 from ._common import add_gains, add_order
 from .linear import DELAY_WARNING
 
@@ -37,7 +38,7 @@ def _best(args: argparse.Namespace) -> dict:
 
     point = _point(args)
     out = dict(sharp.best_bound(args.N, point).as_dict())
-    out.setdefault("delay_robust", bool(delay_robust(normalize(), point.kp)))
+    out.setdefault("delay_robust", bool(delay_robust(point, params=normalize())))
     if not out["delay_robust"]:
         out["_table"] = [["quantity", "value"]] + [
             [k, v] for k, v in out.items() if not str(k).startswith("_")
@@ -67,7 +68,7 @@ def _refuse_unstable(args: argparse.Namespace) -> None:
     if args.ki == 0 or args.kp < 0:
         return  # refused by the library with its own message
     try:
-        v = spectral_verdict(normalize(), args.kp, args.ki, locate=False)
+        v = spectral_verdict(Gains(args.kp, args.ki), params=normalize(), locate=False)
     except DrilltutorError:
         return
     if not v.stable:
@@ -94,7 +95,7 @@ def _run(args: argparse.Namespace) -> dict:
     opts = PAPER.replace(tau0=args.tau0, form=args.form, which_eps=args.which_eps,
                          sectors=args.sectors, tau0_search=args.search, t_min=args.t_min,
                          t_max=args.t_max)
-    b = practical_bound(args.N, _point(args), opts)
+    b = practical_bound(args.N, _point(args), options=opts)
     out = {
         "X_bound": b.X_bound,
         "bounds": "|z1~|" if b.which_eps == "printed" else "||X~||_H",

@@ -111,7 +111,7 @@ def _fig_bode(items, res, out: Path) -> list[Path]:
     d = _need(items, "fig:bodeModels")
     data = bode_models()  # the library's models on a grid fine enough to unwrap the phase
     consistent = normalize(convention="consistent")
-    data["DPM (consistent)"] = bode(lambda s: H_DPM(s, consistent), data["DPM"].omega,
+    data["DPM (consistent)"] = bode(lambda s: H_DPM(s, params=consistent), data["DPM"].omega,
                                     "H_DPM (consistent normalisation, E1)")
     fig = bode_figure(data, fn=H_DPM, marker=d.sqrt_k_over_Ib,
                       marker_label=r"$\sqrt{k / I_b}$")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from ..operating import Gains
 from ._common import add_gains
 
 
@@ -17,8 +18,8 @@ def _spectrum(args: argparse.Namespace) -> dict:
     count = v.integer("count", args.count, 1, 1000)
     im_max = v.in_range("im-max", args.im_max, 0.0, 1e4, lo_open=True)
     params = normalize(convention=args.convention)
-    verdict = sp.spectral_verdict(params, args.kp, args.ki)
-    box = sp.rightmost_roots(params, args.kp, args.ki, im_max=im_max)
+    verdict = sp.spectral_verdict(Gains(args.kp, args.ki), params=params)
+    box = sp.rightmost_roots(Gains(args.kp, args.ki), params=params, im_max=im_max)
     # roots of the proof region (any Re >= sigma, however far right) and of the display box
     found = np.concatenate([verdict.roots, box.roots])
     found = found[found.imag >= -1e-12]
@@ -27,7 +28,7 @@ def _spectrum(args: argparse.Namespace) -> dict:
         if all(abs(z - w) > 1e-7 * max(1.0, abs(z)) for w in roots):
             roots.append(complex(z))
     shown = [[z.real, z.imag] for z in roots[:count]]
-    mm = mu_max(params, args.kp)
+    mm = mu_max(Gains(kp=args.kp), params=params)
     right = [verdict.rightmost.real, verdict.rightmost.imag]
     table = [["re", "im"]] + shown
     table += [["stable (proved for Re s >= 0)", verdict.stable], ["rightmost", right],

@@ -4,7 +4,7 @@ The core (:mod:`._core`) is generic: numbers, matrices and certificates (verifie
 compared).  Chapter-specific checkers live in :mod:`.models` (chapters 1-5) and
 :mod:`.analysis` (chapters 6-10), built on these; every one is importable from here.
 One checker per quantity, one order: ``check_x(answer, *, data by keyword)`` with the
-paper's values as defaults, e.g. ``check_mu_max(answer, kp=1e-3)``.
+paper's values as defaults, e.g. ``check_mu_max(answer, gains=Gains(kp=1e-3))``.
 """
 
 from ._core import Feedback as Feedback

@@ -17,6 +17,7 @@ import math
 import numpy as np
 
 from ..errors import ParameterError, ParameterTypeError
+from ..operating import Gains, OperatingPoint, as_gains
 from ..parameters import NormalizedParameters, kp_delay_bound, mu_max, normalize
 from ._core import Feedback, check_certificate, check_matrix, check_number
 
@@ -138,7 +139,8 @@ def check_lemma_L(answer, *, N: int, params: NormalizedParameters | None = None)
 
 
 
-def check_theorem1_certificate(certificate, *, N: int, kp: float = 1e-3, ki: float = 10.0,
+def check_theorem1_certificate(certificate, *, N: int,
+                               gains: Gains | OperatingPoint | None = None,
                                params: NormalizedParameters | None = None) -> Feedback:
     """Verify a Theorem 1 certificate ``(P_N, S, R, Q)`` with numpy eigenvalues.
 
@@ -149,8 +151,11 @@ def check_theorem1_certificate(certificate, *, N: int, kp: float = 1e-3, ki: flo
         :func:`drilltutor.theorem1.stability` returns): ``P_N`` symmetric, ``(2 + 2(N+1))``
         square; ``S`` and ``R`` pairs ``(S_1, S_2)``, ``(R_1, R_2)`` of scalars; ``Q`` a
         ``2 x 2`` symmetric matrix.
-    N, kp, ki
-        Order and PI gains.
+    N
+        Projection order.
+    gains
+        PI gains: :class:`~drilltutor.Gains` or an :class:`~drilltutor.OperatingPoint` (its
+        gains); ``None``: the paper's.
     params
         Normalised parameters (``None``: the paper's).
 
@@ -169,7 +174,7 @@ def check_theorem1_certificate(certificate, *, N: int, kp: float = 1e-3, ki: flo
             P, S, R, Q = certificate
         except (TypeError, ValueError):
             return Feedback(correct=False, message="give the certificate as (P, S, R, Q)")
-    m = t1.build_matrices(_params(params), kp, ki, _order(N))
+    m = t1.build_matrices(_order(N), as_gains(gains), params=_params(params))
     P = np.asarray(P, dtype=float)
     Q = np.asarray(Q, dtype=float)
     if P.shape != (m.n_Z, m.n_Z) or Q.shape != (2, 2):
@@ -192,7 +197,7 @@ def check_theorem1_certificate(certificate, *, N: int, kp: float = 1e-3, ki: flo
     })
 
 
-def check_decay_rate(answer: float, *, N: int, kp: float = 1e-3, ki: float = 10.0,
+def check_decay_rate(answer: float, *, N: int, gains: Gains | OperatingPoint | None = None,
                      params: NormalizedParameters | None = None) -> Feedback:
     """Largest decay rate certified by the rigorous Corollary 1 at order ``N``.
 
@@ -200,8 +205,11 @@ def check_decay_rate(answer: float, *, N: int, kp: float = 1e-3, ki: float = 10.
     ----------
     answer
         The student's certified ``mu``.
-    N, kp, ki
-        Order and PI gains.
+    N
+        Projection order.
+    gains
+        PI gains: :class:`~drilltutor.Gains` or an :class:`~drilltutor.OperatingPoint` (its
+        gains); ``None``: the paper's.
     params
         Normalised parameters (``None``: the paper's).
 
@@ -211,7 +219,8 @@ def check_decay_rate(answer: float, *, N: int, kp: float = 1e-3, ki: float = 10.
     """
     from .. import theorem1 as t1
 
-    mu = t1.decay_rate(_order(N), kp, ki, tol=1e-6, form="rigorous", params=_params(params)).mu
+    mu = t1.decay_rate(_order(N), as_gains(gains), tol=1e-6, form="rigorous",
+                       params=_params(params)).mu
     return check_number(answer, mu, rtol=1e-3, name=f"certified mu (N = {N})")
 
 
@@ -267,7 +276,7 @@ def check_upwind_diffusion(answer: float, *, cells: int, nu: float,
 
 # --- chapters 9 and 10: Theorem 2 and the design ----------------------------------------------
 
-def check_tau0_limit(answer: float, *, kp: float = 1e-3,
+def check_tau0_limit(answer: float, *, gains: Gains | OperatingPoint | None = None,
                      params: NormalizedParameters | None = None) -> Feedback:
     """Upper limit of ``tau0`` in Theorem 2: ``2 mu_max(kp)`` (Corollary 2's remark).
 
@@ -275,8 +284,9 @@ def check_tau0_limit(answer: float, *, kp: float = 1e-3,
     ----------
     answer
         The student's limit.
-    kp
-        Proportional gain.
+    gains
+        PI gains: :class:`~drilltutor.Gains` or an :class:`~drilltutor.OperatingPoint` (its
+        gains); ``None``: the paper's.
     params
         Normalised parameters (``None``: the paper's).
 
@@ -284,7 +294,8 @@ def check_tau0_limit(answer: float, *, kp: float = 1e-3,
     -------
     Feedback
     """
-    return check_number(answer, 2.0 * mu_max(_params(params), kp), rtol=1e-3, name="2 mu_max")
+    return check_number(answer, 2.0 * mu_max(as_gains(gains), params=_params(params)), rtol=1e-3,
+                        name="2 mu_max")
 
 
 def check_x_bound(answer: float, *, v_max: float, eps1: float) -> Feedback:
@@ -364,4 +375,4 @@ def check_kp_delay_bound(answer: float, *, params: NormalizedParameters | None =
     -------
     Feedback
     """
-    return check_number(answer, kp_delay_bound(_params(params)), rtol=1e-3, name="kp limit")
+    return check_number(answer, kp_delay_bound(params=_params(params)), rtol=1e-3, name="kp limit")

@@ -17,6 +17,7 @@ import math
 import numpy as np
 
 from ..errors import ParameterError
+from ..operating import Gains, OperatingPoint, as_gains, as_point
 from ..parameters import FrictionParameters, NormalizedParameters, mu_max, normalize
 from ._core import Feedback, check_number
 
@@ -44,7 +45,7 @@ def _friction(friction: FrictionParameters | None) -> FrictionParameters:
     return FrictionParameters() if friction is None else friction
 
 
-def friction_slope(omega0: float, friction: FrictionParameters | None = None) -> float:
+def friction_slope(omega0: float, *, friction: FrictionParameters | None = None) -> float:
     """Slope ``T'(Omega0)`` of the full friction law (the paper's Eq. (2)), viscous part included.
 
     Parameters
@@ -84,7 +85,7 @@ def check_friction_slope(answer: float, *, omega0: float = 5.0,
     -------
     Feedback
     """
-    return check_number(answer, friction_slope(omega0, friction), rtol=1e-2,
+    return check_number(answer, friction_slope(omega0, friction=friction), rtol=1e-2,
                         name="T'(Omega0)", unit="N m s/rad")
 
 
@@ -126,7 +127,7 @@ def check_coulomb_speed(answer: float, *, percent: float = 1.0,
     return check_number(answer, expected, rtol=1e-2, name="theta", unit="rad/s")
 
 
-def check_physical_kp(answer: float, *, kp: float = 1e-3,
+def check_physical_kp(answer: float, *, gains: Gains | OperatingPoint | None = None,
                       params: NormalizedParameters | None = None) -> Feedback:
     """Physical proportional gain ``K_p = k_p / u_scale`` (chapter 2).
 
@@ -134,8 +135,9 @@ def check_physical_kp(answer: float, *, kp: float = 1e-3,
     ----------
     answer
         The student's ``K_p`` [N m s/rad].
-    kp
-        Normalised proportional gain.
+    gains
+        Normalised PI gains (:class:`~drilltutor.Gains` or an
+        :class:`~drilltutor.OperatingPoint`; ``None``: the paper's); only ``kp`` enters.
     params
         Normalised parameters (``None``: the paper's convention).
 
@@ -145,7 +147,8 @@ def check_physical_kp(answer: float, *, kp: float = 1e-3,
     """
     from ..lumped import physical_gains
 
-    expected = physical_gains(kp, 10.0, _params(params))[0]
+    kp, ki = as_gains(gains)
+    expected = physical_gains(kp, ki, _params(params))[0]
     return check_number(answer, expected, rtol=1e-2, name="K_p", unit="N m s/rad")
 
 
@@ -165,21 +168,24 @@ def _lumped_critical(kp: float, ki: float) -> float:
     return brentq(lambda w: stability_margin(Kp, Ki, w), grid[k], grid[k + 1], xtol=1e-10)
 
 
-def check_lumped_critical_speed(answer: float, *, kp: float = 1e-3, ki: float = 10.0) -> Feedback:
+def check_lumped_critical_speed(answer: float, *,
+                                gains: Gains | OperatingPoint | None = None) -> Feedback:
     """Set point below which the lumped equilibrium is linearly unstable (chapter 2).
 
     Parameters
     ----------
     answer
         The student's set point [rad/s].
-    kp, ki
-        Normalised PI gains (converted with the paper's normalisation).
+    gains
+        Normalised PI gains (:class:`~drilltutor.Gains` or an
+        :class:`~drilltutor.OperatingPoint`; ``None``: the paper's), converted with the
+        paper's normalisation.
 
     Returns
     -------
     Feedback
     """
-    return check_number(answer, _lumped_critical(kp, ki), rtol=1e-2,
+    return check_number(answer, _lumped_critical(*as_gains(gains)), rtol=1e-2,
                         name="critical Omega0", unit="rad/s")
 
 
@@ -200,7 +206,7 @@ def check_travel_time(answer: float, *, params: NormalizedParameters | None = No
     return check_number(answer, 1.0 / _params(params).c, rtol=1e-2, name="travel time", unit="s")
 
 
-def check_equilibrium_twist(answer: float, *, omega0: float = 5.0, ki: float = 10.0,
+def check_equilibrium_twist(answer: float, *, point: OperatingPoint | None = None,
                             params: NormalizedParameters | None = None) -> Feedback:
     """Total twist ``int_0^1 phi_x^inf dx`` of the pipe at equilibrium (chapter 3, Lemma 1).
 
@@ -208,10 +214,8 @@ def check_equilibrium_twist(answer: float, *, omega0: float = 5.0, ki: float = 1
     ----------
     answer
         The student's twist [rad] (negative: the pipe is wound against the rock).
-    omega0
-        Set point [rad/s].
-    ki
-        Integral gain.
+    point
+        The operating point (set point and integral gain matter); ``None``: the paper's.
     params
         Normalised parameters (``None``: the paper's).
 
@@ -220,10 +224,8 @@ def check_equilibrium_twist(answer: float, *, omega0: float = 5.0, ki: float = 1
     Feedback
     """
     from ..models import equilibrium
-    from ..operating import OperatingPoint
 
-    point = OperatingPoint(omega0=omega0, ki=ki)
-    expected = float(equilibrium(_params(params), point).phi(1.0))
+    expected = float(equilibrium(point, params=_params(params)).phi(1.0))
     return check_number(answer, expected, rtol=1e-2, name="total twist", unit="rad")
 
 
@@ -264,11 +266,11 @@ def check_first_resonance(answer: float, *, convention: str = "paper") -> Feedba
 
     p = normalize(convention=convention)
     omega = np.logspace(-2, 2, 20001)
-    expected = float(resonances(bode(lambda s: H_DPM(s, p), omega))[0])
+    expected = float(resonances(bode(lambda s: H_DPM(s, params=p), omega))[0])
     return check_number(answer, expected, rtol=1e-2, name="first resonance", unit="rad/s")
 
 
-def check_mu_max(answer: float, *, kp: float = 1e-3,
+def check_mu_max(answer: float, *, gains: Gains | OperatingPoint | None = None,
                  params: NormalizedParameters | None = None) -> Feedback:
     """The neutral decay rate ``mu_max`` of the paper's Eq. (23) (chapter 5).
 
@@ -276,8 +278,9 @@ def check_mu_max(answer: float, *, kp: float = 1e-3,
     ----------
     answer
         The student's ``mu_max`` [1/s].
-    kp
-        Proportional gain.
+    gains
+        PI gains (:class:`~drilltutor.Gains` or an :class:`~drilltutor.OperatingPoint`;
+        ``None``: the paper's); only ``kp`` enters.
     params
         Normalised parameters (``None``: the paper's).
 
@@ -285,10 +288,11 @@ def check_mu_max(answer: float, *, kp: float = 1e-3,
     -------
     Feedback
     """
-    return check_number(answer, mu_max(_params(params), kp), rtol=1e-2, name="mu_max", unit="1/s")
+    return check_number(answer, mu_max(as_gains(gains), params=_params(params)), rtol=1e-2,
+                        name="mu_max", unit="1/s")
 
 
-def rightmost_root_with_slope(omega0: float, kp: float = 1e-3, ki: float = 10.0,
+def rightmost_root_with_slope(point: OperatingPoint | None = None, *,
                               params: NormalizedParameters | None = None) -> complex:
     """Rightmost closed-loop root of the loop linearised with the full friction slope.
 
@@ -297,10 +301,8 @@ def rightmost_root_with_slope(omega0: float, kp: float = 1e-3, ki: float = 10.0,
 
     Parameters
     ----------
-    omega0
-        Set point [rad/s].
-    kp, ki
-        PI gains.
+    point
+        The operating point (set point and PI gains); ``None``: the paper's.
     params
         Normalised parameters (``None``: the paper's).
 
@@ -312,20 +314,21 @@ def rightmost_root_with_slope(omega0: float, kp: float = 1e-3, ki: float = 10.0,
     from ..hopf import friction_slope as nonlinear_slope
     from ..spectrum import rightmost_roots
 
-    p = _params(params)
+    p, point = _params(params), as_point(point)
     # c_b + T_nl'(Omega0) = T'(Omega0): the library adds the slope of T_nl to c_b
-    slope = nonlinear_slope(omega0, p.friction)
-    roots = rightmost_roots(p, kp, ki, re_max=5.0, im_max=30.0, friction_slope=slope)
+    slope = nonlinear_slope(point.omega0, friction=p.friction)
+    roots = rightmost_roots(point, params=p, re_max=5.0, im_max=30.0, friction_slope=slope)
     return complex(roots.rightmost(1)[0])
 
 
 def _critical_omega0(kp: float, ki: float) -> float:
     from ..hopf import critical_omega0
 
-    return float(critical_omega0(kp, ki).omega0_critical)
+    return float(critical_omega0(Gains(kp, ki)).omega0_critical)
 
 
-def check_critical_omega0(answer: float, *, kp: float = 1e-3, ki: float = 10.0) -> Feedback:
+def check_critical_omega0(answer: float, *,
+                          gains: Gains | OperatingPoint | None = None) -> Feedback:
     """Set point below which the equilibrium of the distributed loop is linearly unstable
     (chapter 5).
 
@@ -333,12 +336,13 @@ def check_critical_omega0(answer: float, *, kp: float = 1e-3, ki: float = 10.0) 
     ----------
     answer
         The student's set point [rad/s].
-    kp, ki
-        PI gains.
+    gains
+        PI gains: :class:`~drilltutor.Gains` or an :class:`~drilltutor.OperatingPoint` (its
+        gains); ``None``: the paper's.
 
     Returns
     -------
     Feedback
     """
-    return check_number(answer, _critical_omega0(kp, ki), rtol=1e-2,
+    return check_number(answer, _critical_omega0(*as_gains(gains)), rtol=1e-2,
                         name="critical Omega0", unit="rad/s")

@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from ..operating import PAPER_POINT, OperatingPoint
+from ..operating import PAPER_POINT, Gains, OperatingPoint
 from ..practical import PAPER, STICK_VALID, BoundOptions
 
 __all__ = [
@@ -63,14 +63,14 @@ def mu_max(kp: float) -> float:
     """The paper's Eq. (23) at ``kp`` (paper's normalisation)."""
     from ..parameters import mu_max as _mu_max
 
-    return float(_mu_max(normalized(), kp))
+    return float(_mu_max(Gains(kp=kp), params=normalized()))
 
 
 def kp_delay_bound() -> float:
     """The small-delay bound on ``kp`` of the paper's Section IV-C."""
     from ..parameters import kp_delay_bound as _kb
 
-    return float(_kb(normalized()))
+    return float(_kb(params=normalized()))
 
 
 def normalized_rows() -> tuple[tuple[Any, ...], ...]:
@@ -85,7 +85,7 @@ def true_decay_rate(kp: float, ki: float) -> float:
     """Exact decay rate of the linear loop (the paper's Eq. (10)) from its spectrum."""
     from ..spectrum import true_decay_rate as _tdr
 
-    return float(_tdr(normalized(), kp, ki))
+    return float(_tdr(Gains(kp, ki), params=normalized()))
 
 
 def chain_abscissa(kp: float) -> float:
@@ -109,7 +109,7 @@ def certified_decay_rate(job: tuple[str, int, float]) -> float:
     from ..theorem1 import decay_rate
 
     form, N, tol = job
-    r = decay_rate(N, PAPER_POINT.kp, PAPER_POINT.ki, tol=tol, cap="mu_max", form=form)
+    r = decay_rate(N, PAPER_POINT, tol=tol, cap="mu_max", form=form)
     return float(r.mu) if r.certified else math.nan
 
 
@@ -117,14 +117,14 @@ def lmi_verdict(N: int, mu: float, form: str) -> str:
     """Verdict of Theorem 1 / Corollary 1 at the paper's gains, order ``N``, rate ``mu``."""
     from ..theorem1 import stability
 
-    return stability(N, PAPER_POINT.kp, PAPER_POINT.ki, mu=mu, form=form).verdict
+    return stability(N, PAPER_POINT, mu=mu, form=form).verdict
 
 
 def stability_map(kps, kis, N: int, form: str, mu_fraction: float, executor=None):
     """Corollary 1 verdicts on a ``(kp, ki)`` grid at ``mu_fraction * mu_max(kp)``."""
     from ..theorem1 import stability_map as _map
 
-    return _map(kps, kis, N, mu="mu_max", mu_fraction=mu_fraction, form=form,
+    return _map(N, kps, kis, mu="mu_max", mu_fraction=mu_fraction, form=form,
                 executor=executor, progress=False)
 
 
@@ -159,7 +159,7 @@ def bound(options: BoundOptions = PRINTED_PROCEDURE, point: OperatingPoint = PAP
     """Theorem 2 at ``point`` and order ``N`` (``practical.practical_bound``)."""
     from ..practical import practical_bound
 
-    return practical_bound(N, point, options)
+    return practical_bound(N, point, options=options)
 
 
 def bound_curve(parameter: str, values, options: BoundOptions = PRINTED_PROCEDURE, *,
@@ -168,8 +168,9 @@ def bound_curve(parameter: str, values, options: BoundOptions = PRINTED_PROCEDUR
     at ``point`` and ``N``)."""
     from ..practical import bound_curve as _curve
 
-    return _curve(parameter, [float(v) if parameter != "N" else int(v) for v in values],
-                  N=N, point=point, options=options, progress=False, executor=executor)
+    return _curve(N, point, parameter=parameter,
+                  values=[float(v) if parameter != "N" else int(v) for v in values],
+                  options=options, progress=False, executor=executor)
 
 
 # ------------------------------------------------------------------------ transfer functions
@@ -177,7 +178,7 @@ def dpm_response(w, convention: str = "consistent") -> np.ndarray:
     """``H_DPM(j w)`` (``u1 -> Phi(L)``, ``T = 0``) of ``frequency.H_DPM``."""
     from ..frequency import H_DPM
 
-    return np.asarray(H_DPM(1j * np.asarray(w, dtype=float), normalized(convention)),
+    return np.asarray(H_DPM(1j * np.asarray(w, dtype=float), params=normalized(convention)),
                       dtype=complex)
 
 

@@ -8,6 +8,7 @@ import numpy as np
 
 from ..explorer import Explorer, Slider, plot_layout
 from ..hopf import friction_slope
+from ..operating import Gains
 from ..parameters import delay_robust, kp_delay_bound
 from ..spectrum import characteristic_function, find_roots, rightmost_roots
 
@@ -47,13 +48,13 @@ def closed_loop_roots(
     """
     slope = friction_slope(omega0)
     if delay == 0.0:
-        r = rightmost_roots(None, kp, ki, re_min=re_min, re_max=re_max, im_max=im_max,
+        r = rightmost_roots(Gains(kp, ki), re_min=re_min, re_max=re_max, im_max=im_max,
                             seeds_per_unit=1.0, friction_slope=slope)
         roots = r.roots[r.roots.imag >= -1e-12]
         return roots, -r.decay_rate
 
     def f(z):
-        return characteristic_function(None, kp, ki, z, delay=delay, friction_slope=slope)
+        return characteristic_function(Gains(kp, ki), z, delay=delay, friction_slope=slope)
 
     boxes = [(re_min, re_max, 0.0, im_max),
              (re_min, re_max, 0.5 * math.pi / delay, 1.5 * math.pi / delay)]
@@ -71,7 +72,7 @@ def _summary(abscissa: float, kp: float, delay: float) -> str:
     where = "" if delay == 0.0 else f" (delay {1e3 * delay:.0f} ms)"
     bound = kp_delay_bound()
     robust = (f"k<sub>p</sub> below the delay bound {bound:.3g}: robust to small delays"
-              if delay_robust(None, kp)
+              if delay_robust(Gains(kp=kp))
               else f"k<sub>p</sub> above the delay bound {bound:.3g}: a small delay destabilises")
     return f"{verdict}{where}; {robust}"
 

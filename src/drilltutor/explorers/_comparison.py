@@ -64,13 +64,13 @@ def bode_explorer(
     """
     omega = np.logspace(-2, 2, int(n_omega))
     base = PhysicalParameters()
-    ref = bode_models(omega, normalize(base))["DPM"]
+    ref = bode_models(omega, params=normalize(base))["DPM"]
     resonances(ref)  # imports scipy.signal once, so that the first answer is quick
     shown = slice(None, None, max(1, int(every)))
 
     def compute(model: str, gamma_t: float) -> dict:
         params = normalize(replace(base, gamma_t=gamma_t))
-        data = bode_models(omega, params)[model]
+        data = bode_models(omega, params=params)[model]
         peaks = resonances(data)
         at = np.interp(peaks, data.omega, data.magnitude_db)
         return {"data": [{"x": omega[shown], "y": data.magnitude_db[shown]},

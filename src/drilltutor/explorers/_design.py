@@ -9,7 +9,7 @@ import numpy as np
 from ..explorer import Explorer, Slider, plot_layout
 from ..hopf import critical_omega0
 from ..models import Filippov, SaveAt, simulate
-from ..operating import OperatingPoint
+from ..operating import Gains, OperatingPoint
 from ..practical import STICK_VALID, attractor, practical_bound
 
 __all__ = ["design_explorer", "DESIGN_OPTIONS"]
@@ -69,8 +69,8 @@ def design_explorer(
 
     def compute(kp: float, ki: float) -> dict:
         point = OperatingPoint(omega0, kp, ki)
-        b = practical_bound(N, point, DESIGN_OPTIONS)
-        crit = critical_omega0(kp, ki, xtol=1e-3, omega_max=20.0)
+        b = practical_bound(N, point, options=DESIGN_OPTIONS)
+        crit = critical_omega0(Gains(kp, ki), xtol=1e-3, omega_max=20.0)
         r = simulate(point, ic="rest", scheme=scheme, t_end=t_end, save=save)
         norm = np.sqrt(r.energy)
         att = attractor(r)["max_H"]

@@ -50,10 +50,10 @@ def live_bound(N: int, point: OperatingPoint, method: str = "stick") -> tuple[fl
     """
     if method == "stick":
         params = normalize()
-        cap = 2.0 * mu_max(params, point.kp)
+        cap = 2.0 * mu_max(point, params=params)
         verdict, tau = "inconclusive", math.nan
         for f in LIVE_TAU0_FRACTIONS:
-            b = practical_bound(N, point, STICK_VALID.replace(tau0=f * cap), params=params)
+            b = practical_bound(N, point, options=STICK_VALID.replace(tau0=f * cap), params=params)
             verdict, tau = b.verdict, b.tau0
             if b.verdict == "feasible" and math.isfinite(b.X_bound):
                 return b.X_bound, b.verdict, b.tau0

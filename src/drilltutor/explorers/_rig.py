@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 from ..explorer import Choice, Explorer, Slider, plot_layout
+from ..operating import Gains
 
 __all__ = ["rig_explorer", "rig_frame"]
 
@@ -30,7 +31,7 @@ def _horizon(name: str, kp: float, ki: float) -> float:
     from ..spectrum import spectral_verdict
 
     rig = _rig(name)
-    v = spectral_verdict(rig.params, kp, ki)
+    v = spectral_verdict(Gains(kp, ki), params=rig.params)
     f = abs(v.rightmost.imag) / (2 * math.pi)
     return float(min(T_MAX, max(T_MIN, PERIODS / f))) if f > 0 else T_MIN
 
@@ -62,7 +63,8 @@ def rig_frame(rig: str, omega0: float, kp_factor: float = 1.0,
     r = _rig(rig)
     kp, ki = r.point.kp * kp_factor, r.point.ki * ki_factor
     p = r.params
-    v = spectral_verdict(p, kp, ki, friction_slope=friction_slope(omega0, p.friction))
+    v = spectral_verdict(Gains(kp, ki), params=p,
+                         friction_slope=friction_slope(omega0, friction=p.friction))
     t_end = _horizon(rig, kp, ki)
     run = simulate(r.point.replace(omega0=omega0, kp=kp, ki=ki), ic="rest",
                    model=TorsionalModel(p), scheme=Filippov(CELLS), t_end=t_end)

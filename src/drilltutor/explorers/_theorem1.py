@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from ..errors import ParameterError
 from ..explorer import Explorer, Slider, plot_layout
+from ..operating import Gains
 from ..parameters import NormalizedParameters, mu_max, normalize
 from ..spectrum import true_decay_rate
 from ..theorem1 import decay_rate
@@ -62,11 +63,11 @@ def theorem1_explorer(
         raise ParameterError(f"tol is relative and must lie in (0, 1), got {tol!r}")
 
     def compute(N: int, kp: float, ki: float) -> dict:
-        mm = mu_max(p, kp)
-        exact = true_decay_rate(p, kp, ki)
+        mm = mu_max(Gains(kp=kp), params=p)
+        exact = true_decay_rate(Gains(kp, ki), params=p)
         bound = min(mm, exact) if exact > 0 else mm  # no certified rate can exceed it
         width = max(tol * bound, 1e-7)
-        res = decay_rate(N, kp, ki, tol=width, form="rigorous", params=p)
+        res = decay_rate(N, Gains(kp, ki), tol=width, form="rigorous", params=p)
         first = "feasible" if res.certified else res.certificate.verdict
         if res.certified:
             said = (f"Theorem 1 at N = {N}: <b>feasible</b>; Corollary 1 certifies "

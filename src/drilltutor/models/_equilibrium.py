@@ -167,16 +167,16 @@ class Equilibrium:
 
 
 def equilibrium(
-    params: NormalizedParameters | None = None, point: OperatingPoint | None = None
+    point: OperatingPoint | None = None, *, params: NormalizedParameters | None = None
 ) -> Equilibrium:
     """``X_inf`` of the paper's Lemma 1 (needs ``ki != 0``; independent of ``kp``).
 
     Parameters
     ----------
-    params
-        Normalised parameters.
     point
         Operating point (default the paper's).
+    params
+        Normalised parameters (``None``: the paper's).
 
     Returns
     -------

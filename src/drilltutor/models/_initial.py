@@ -150,7 +150,7 @@ class AtEquilibrium:
         InitialCondition
             ``X_inf`` itself, named ``"equilibrium"``.
         """
-        eq = equilibrium(params, point)
+        eq = equilibrium(point, params=params)
         return InitialCondition(
             phi_x=eq.phi_x, phi_t=eq.omega0, z=(eq.z1, eq.z2), name="equilibrium"
         )
@@ -189,7 +189,7 @@ class Perturbed:
         InitialCondition
             The perturbed profiles, named ``"perturbed"``.
         """
-        eq = equilibrium(params, point)
+        eq = equilibrium(point, params=params)
         amp = self.amplitude
 
         def phi_x(x):
@@ -221,7 +221,7 @@ class EnergyTest:
         InitialCondition
             The data of Fig. 5, named ``"energy"``.
         """
-        eq = equilibrium(params, point)
+        eq = equilibrium(point, params=params)
 
         def phi_x(x):
             return 4.0 * (eq.phi_x(x) - 0.2 * np.sin(2.0 * np.asarray(x, dtype=float)))

@@ -154,7 +154,7 @@ def build_problem(
     p = model.p
     x = np.linspace(0.0, 1.0, cells + 1)
     om = np.array([pt.omega0 for pt in points], dtype=float)
-    eqs = tuple(equilibrium(p, pt) if pt.ki != 0 else None for pt in points)
+    eqs = tuple(equilibrium(pt, params=p) if pt.ki != 0 else None for pt in points)
     B = len(points)
     Uinf = np.zeros((B, 2, cells + 1))
     zinf = np.zeros((B, 2))

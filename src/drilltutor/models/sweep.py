@@ -142,8 +142,8 @@ def _sweep_chunk(job: tuple[SweepOptions, tuple[float, ...]]):
 
 def sweep_omega0(
     omega0: ArrayLike = (2.0, 5.0, 10.0, 20.0),
-    options: SweepOptions | None = None,
     *,
+    options: SweepOptions | None = None,
     executor=None,
     progress: bool = False,
 ) -> SweepResult:

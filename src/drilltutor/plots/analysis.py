@@ -20,6 +20,7 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from ..errors import ParameterError
+from ..operating import Gains
 from ..validate import finite_or_nan
 from ._style import legend_outside, new_figure, styled
 
@@ -241,8 +242,8 @@ def rightmost_sweep(
     roots = np.full(om.shape, complex(math.nan, math.nan))
     for k, w in enumerate(om):
         if math.isfinite(w) and w > 0:
-            v = spectral_verdict(p, result.kp, result.ki,
-                                 friction_slope=friction_slope(float(w), p.friction))
+            v = spectral_verdict(Gains(result.kp, result.ki), params=p,
+                                 friction_slope=friction_slope(float(w), friction=p.friction))
             roots[k] = complex(v.rightmost.real, abs(v.rightmost.imag))
     return om, roots
 

@@ -164,8 +164,8 @@ def _certifies(opts: BoundOptions) -> str:
             f"{opts.sectors} sectors): {proof}")
 
 
-def practical_bound(N: int = 5, point: OperatingPoint | None = None,
-                    options: BoundOptions = PAPER, *,
+def practical_bound(N: int = 5, point: OperatingPoint | None = None, *,
+                    options: BoundOptions = PAPER,
                     params: NormalizedParameters | None = None,
                     limits: Limits | None = None) -> PracticalBound:
     """``X_bound`` of Theorem 2 by the paper's five-step procedure or a better search.
@@ -198,12 +198,12 @@ def practical_bound(N: int = 5, point: OperatingPoint | None = None,
     opts = options
     N = order(N)
     check_size(f"Theorem 2 LMI (N = {N})", 2 * (N + 1) + 6, 1, limits)  # before building
-    pm = build_practical(params, pt.kp, pt.ki, N, pt.omega0, t_min=opts.t_min,
-                         t_max=opts.t_max, torque_unit=opts.torque_unit)
+    pm = build_practical(N, pt, params=params, t_min=opts.t_min, t_max=opts.t_max,
+                         torque_unit=opts.torque_unit)
     n_reg = len(sector_regions(pm, opts.sectors, opts.breakpoints))
     if n_reg > 1:
         check_size(f"Theorem 2 LMI (N = {N}, {n_reg} regions)", pm.n_bar, n_reg, limits)
-    tau_max = 2.0 * mu_max(pm.m.params, pm.m.kp)
+    tau_max = 2.0 * mu_max(pt, params=pm.m.params)
     ev = _Evaluator(pm, opts)
     if opts.tau0 is not None:
         best = ev(opts.tau0)
@@ -230,7 +230,8 @@ def practical_bound(N: int = 5, point: OperatingPoint | None = None,
         ki=pm.m.ki, omega0=pm.omega0, form=opts.form, which_eps=opts.which_eps,
         sectors=opts.sectors, tau0_search=opts.search, t_min=pm.t_min, t_max=pm.t_max,
         n_solves=len(trace), stick_gap=gap,
-        delay_robust=bool(delay_robust(pm.m.params, pm.m.kp)), tau0_trace=tuple(trace),
+        delay_robust=bool(delay_robust(pt, params=pm.m.params)),
+        tau0_trace=tuple(trace),
     )
 
 
@@ -271,27 +272,29 @@ class BoundCurve:
 def _bound_job(job: tuple) -> PracticalBound:
     """Top-level (picklable) worker of :func:`bound_curve`."""
     N, point, options, params, limits = job
-    return practical_bound(N, point, options, params=params, limits=limits)
+    return practical_bound(N, point, options=options, params=params, limits=limits)
 
 
-def bound_curve(parameter: str, values: Sequence[float], *, N: int = 5,
-                point: OperatingPoint | None = None, options: BoundOptions = PAPER,
+def bound_curve(N: int = 5, point: OperatingPoint | None = None, *, parameter: str,
+                values: Sequence[float], options: BoundOptions = PAPER,
                 params: NormalizedParameters | None = None, executor: Executor | None = None,
                 progress: bool = True, limits: Limits | None = None) -> BoundCurve:
     """``X_bound`` as a function of ``parameter`` in ``{"ki", "kp", "omega0", "N", "tau0"}``.
 
-    The paper's Fig. 11a is ``bound_curve("ki", ...)``, Fig. 11b ``bound_curve("kp", ...)``,
-    Fig. 9 ``bound_curve("omega0", ..., options=PAPER.replace(tau0=0.0153))``, Fig. 8
-    ``bound_curve("N", ...)`` (per ``tau0``).
+    The paper's Fig. 11a is ``bound_curve(5, parameter="ki", values=...)``, Fig. 11b
+    ``parameter="kp"``, Fig. 9 ``parameter="omega0"`` with
+    ``options=PAPER.replace(tau0=0.0153)``, Fig. 8 ``parameter="N"`` (per ``tau0``).
 
     Parameters
     ----------
+    N, point
+        As in :func:`practical_bound`; the swept one is replaced per value.
     parameter
         The swept quantity.
     values
         Its values (non-empty).
-    N, point, options, params, limits
-        As in :func:`practical_bound` (the swept one is replaced per value).
+    options, params, limits
+        As in :func:`practical_bound`.
     executor
         ``None`` (serial) or any ``concurrent.futures.Executor`` (see
         :func:`drilltutor.parallel.map_jobs`; with a process pool use the spawn context).
@@ -318,7 +321,7 @@ def bound_curve(parameter: str, values: Sequence[float], *, N: int = 5,
         else:
             p = pt.replace(**{parameter: v})
         # validate in the caller's process, so bad input fails fast and clearly
-        build_practical(params, p.kp, p.ki, n, p.omega0, t_min=o.t_min, t_max=o.t_max)
+        build_practical(n, p, params=params, t_min=o.t_min, t_max=o.t_max)
         jobs.append((n, p, o, params, limits))
     out = map_jobs(_bound_job, jobs, executor=executor, progress=progress, desc=parameter)
     return BoundCurve(parameter=parameter, values=tuple(float(v) for v in vals),

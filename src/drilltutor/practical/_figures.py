@@ -50,8 +50,8 @@ def xbound_order_data(N_values: Sequence[int] = tuple(range(8)),
         label = "tau0 optimal" if t is None else f"tau0 = {t:g}"
         opts = (options.replace(tau0=None, tau0_search="optimal") if t is None
                 else options.replace(tau0=t))
-        out[label] = bound_curve("N", list(N_values), point=point, options=opts,
-                                 executor=executor, progress=progress)
+        out[label] = bound_curve(5, point, parameter="N", values=list(N_values),
+                                 options=opts, executor=executor, progress=progress)
     return out
 
 
@@ -87,7 +87,7 @@ def energy_data(point: OperatingPoint | None = None, *, ic: str = "energy",
     pt = as_point(point)
     bounds = _default_bounds() if bounds is None else dict(bounds)
     result = simulate(pt, ic=ic, scheme=Filippov(cells), t_end=t_end)
-    out = {k: practical_bound(N, pt, v) for k, v in bounds.items()}
+    out = {k: practical_bound(N, pt, options=v) for k, v in bounds.items()}
     return result, out
 
 
@@ -124,7 +124,7 @@ def typo_study(N: int = 5, point: OperatingPoint | None = None, *,
     from ..legendre import ell_matrix, lambda_matrix
 
     pt = as_point(point)
-    pm = build_practical(params, pt.kp, pt.ki, N, pt.omega0)
+    pm = build_practical(N, pt, params=params)
     m = pm.m
 
     def variant(extra_c: bool, minus_gamma: bool, transpose: bool) -> PracticalMatrices:
@@ -189,8 +189,9 @@ def figure_data(name: str, *, quick: bool = False, N: int = 5,
         return xbound_order_data(Ns, taus, **kw)
     if name == "xboundOmega0":
         om = [2.0, 5.0, 10.0, 20.0] if quick else list(np.linspace(1.0, 20.0, 20))
-        return {"paper, tau0 = 0.0153": bound_curve("omega0", om, N=N, options=fixed, **kw),
-                "stick-valid (rigorous, eps_1)": bound_curve("omega0", om, N=N,
+        return {"paper, tau0 = 0.0153": bound_curve(N, parameter="omega0", values=om,
+                                                    options=fixed, **kw),
+                "stick-valid (rigorous, eps_1)": bound_curve(N, parameter="omega0", values=om,
                                                              options=STICK_VALID, **kw)}
     if name in ("bestKi", "bestKp"):
         if name == "bestKi":
@@ -199,12 +200,13 @@ def figure_data(name: str, *, quick: bool = False, N: int = 5,
         else:
             from ..parameters import kp_delay_bound
 
-            kmax = kp_delay_bound(normalize())
+            kmax = kp_delay_bound(params=normalize())
             par, vals = "kp", ([0.0, 0.5 * kmax, kmax] if quick
                                else list(np.linspace(0.0, kmax, 22)))
-        return {"paper procedure": bound_curve(par, vals, N=N, options=PAPER, **kw),
-                "paper, fixed tau0 = 0.0153": bound_curve(par, vals, N=N, options=fixed, **kw),
-                "stick-valid (rigorous, eps_1)": bound_curve(par, vals, N=N,
+        return {"paper procedure": bound_curve(N, parameter=par, values=vals, options=PAPER, **kw),
+                "paper, fixed tau0 = 0.0153": bound_curve(N, parameter=par, values=vals,
+                                                          options=fixed, **kw),
+                "stick-valid (rigorous, eps_1)": bound_curve(N, parameter=par, values=vals,
                                                              options=STICK_VALID, **kw)}
     sim, bounds = energy_data(N=N, t_end=100.0 if quick else 200.0)
     return {"simulation": sim, "bounds": bounds}

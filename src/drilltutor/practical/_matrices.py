@@ -20,6 +20,7 @@ from ..friction import T0 as torque_T0
 from ..friction import T_max as torque_T_max
 from ..friction import T_min as torque_T_min
 from ..lmi import check_form, gains, he, order
+from ..operating import Gains, OperatingPoint, as_point
 from ..parameters import NormalizedParameters, normalize
 from ..theorem1 import S_N, Theorem1Matrices, build_matrices, theta_N
 
@@ -94,12 +95,10 @@ class PracticalMatrices:
 
 
 def build_practical(
-    params: NormalizedParameters | None,
-    kp: float,
-    ki: float,
     N: int,
-    omega0: float,
+    point: OperatingPoint | None = None,
     *,
+    params: NormalizedParameters | None = None,
     t_min: float | None = None,
     t_max: float | None = None,
     torque_unit: float | None = None,
@@ -108,14 +107,13 @@ def build_practical(
 
     Parameters
     ----------
-    params
-        Normalised parameters (``None``: the paper's).
-    kp, ki
-        PI gains (``ki != 0``: the equilibrium of Lemma 1 must exist).
     N
         Projection order ``>= 0``.
-    omega0
-        Reference speed ``Omega0 > 0`` [rad/s].
+    point
+        The operating point: reference speed ``Omega0 > 0`` [rad/s] and PI gains (``ki != 0``:
+        the equilibrium of Lemma 1 must exist); ``None``: the paper's.
+    params
+        Normalised parameters (``None``: the paper's).
     t_min, t_max
         Sector bounds of Lemma 3 [N m]; default ``T_sb min/max(mu_cb, mu_sb)``.
         Widening them (smaller ``t_min``, larger ``t_max``) gives a bound robust to an
@@ -127,6 +125,8 @@ def build_practical(
     -------
     PracticalMatrices
     """
+    pt = as_point(point)
+    kp, ki, omega0 = pt.kp, pt.ki, pt.omega0
     if params is None:
         params = normalize()
     if not isinstance(params, NormalizedParameters):
@@ -140,7 +140,7 @@ def build_practical(
     if t_max <= 0 or t_max < t_min:
         raise ParameterError(f"t_max must be > 0 and >= t_min = {t_min:g}, got {t_max:g}")
     unit = fr.T_sb if torque_unit is None else validate.positive("torque_unit", torque_unit)
-    m = build_matrices(params, kp, ki, N)
+    m = build_matrices(N, Gains(kp, ki), params=params)
     return PracticalMatrices(
         m=m, omega0=omega0, alpha2=params.alpha2, T0=torque_T0(omega0, fr),
         t_min=float(t_min), t_max=float(t_max), torque_unit=float(unit),

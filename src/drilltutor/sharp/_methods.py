@@ -196,11 +196,10 @@ def _practical(method: str, N: int, point: OperatingPoint, params,
     if quick:  # one solve near the end of the tau0 range, where the optimum sits
         from ..parameters import mu_max, normalize
 
-        tau = QUICK_FRACTION * 2.0 * mu_max(normalize() if params is None else params,
-                                            point.kp)
-        b = practical_bound(N, point, opts.replace(tau0=tau), params=params)
+        tau = QUICK_FRACTION * 2.0 * mu_max(point, params=normalize() if params is None else params)
+        b = practical_bound(N, point, options=opts.replace(tau0=tau), params=params)
     if b is None or b.verdict != "feasible":
-        b = practical_bound(N, point, opts.replace(tau0_search="optimal"), params=params)
+        b = practical_bound(N, point, options=opts.replace(tau0_search="optimal"), params=params)
     ok = b.verdict == "feasible" and all(v > 0 for v in b.margins.values())
     return MethodResult(method=method, bound_H=b.x_bound_H if ok else math.inf,
                         verdict=b.verdict if ok or b.verdict != "feasible" else "inconclusive",
@@ -254,7 +253,7 @@ def _mode_job(job: tuple) -> dict[str, Any]:
     from ..practical import build_practical
 
     params, point, N, tau0, opts = job
-    pm = build_practical(params, point.kp, point.ki, N, point.omega0)
+    pm = build_practical(N, point, params=params)
     solve, verify, radius = _SOLVERS[type(opts)]
     status, cert = solve(pm, tau0, opts)
     return _decided(status, cert, tau0, lambda c: verify(pm, c, opts), lambda c: radius(pm, c))
@@ -282,7 +281,7 @@ def _modes(method: str, N: int, point: OperatingPoint, params, executor,
 
     t = time.perf_counter()
     p = normalize() if params is None else params
-    tau_max = 2.0 * mu_max(p, point.kp)
+    tau_max = 2.0 * mu_max(point, params=p)
     if not (math.isfinite(tau_max) and tau_max > 0):
         return MethodResult(method, math.inf, "inconclusive", {}, math.nan,
                             time.perf_counter() - t, N, point, "no decay-rate range")
@@ -397,7 +396,7 @@ def _nested_job(job: tuple) -> dict[str, Any]:
     from ..practical import build_practical
 
     params, point, N, tau2, first, opts = job
-    pm = build_practical(params, point.kp, point.ki, N, point.omega0)
+    pm = build_practical(N, point, params=params)
     status, cert = solve_nested(pm, first, tau2, opts)
     return _decided(status, cert, tau2, lambda c: verify_nested(pm, c, opts),
                     lambda c: radius_nested(pm, c))
@@ -435,7 +434,7 @@ def bound_nested(N: int = 5, point: OperatingPoint | None = None, *,
         return MethodResult("nested", math.inf, first.verdict, first.margins, first.tau0,
                             time.perf_counter() - t, N, point, "step 1: " + first.status)
     opts = NestedOptions() if options is None else options
-    tau_max = 2.0 * mu_max(normalize() if params is None else params, point.kp)
+    tau_max = 2.0 * mu_max(point, params=normalize() if params is None else params)
     jobs = [(params, point, N, f * tau_max, first.certificate, opts)
             for f in opts.rate_factors]
     res = map_jobs(_nested_job, jobs, executor=executor, progress=False)

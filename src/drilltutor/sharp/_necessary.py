@@ -133,8 +133,8 @@ def necessary_radius(N: int = 5, point: OperatingPoint | None = None, *,
     t0 = time.perf_counter()
     point = as_point(point)
     p = normalize() if params is None else params
-    tau0 = tau0_fraction * 2.0 * mu_max(p, point.kp)
-    pm = build_practical(params, point.kp, point.ki, N, point.omega0)
+    tau0 = tau0_fraction * 2.0 * mu_max(point, params=p)
+    pm = build_practical(N, point, params=params)
     nZ, k = pm.m.n_Z, len(poles)
     na = nZ + k
     Pa = cp.Variable((na, na), symmetric=True)

@@ -44,7 +44,7 @@ def _simulate(point: OperatingPoint, ic: str, *, t_end: float, params=None,
     save = SaveAt(profiles_every=profile_every)
     if ic == "large":  # X_inf + scale (X_energy - X_inf): far outside the attractor
         e = ic_energy(params, point)
-        q = equilibrium(params, point)
+        q = equilibrium(point, params=params)
         ic = InitialCondition(
             phi_x=lambda x: q.phi_x(x) + scale * (e.phi_x(x) - q.phi_x(x)),
             phi_t=q.omega0 + scale * (2.0 * q.omega0 - q.omega0),
@@ -150,7 +150,7 @@ def _projections(r, N: int):
     return x, tp, d, Z
 
 
-def lyapunov_along(pm, cert, point: OperatingPoint, *, ic: str = "large",
+def lyapunov_along(point: OperatingPoint, pm, cert, *, ic: str = "large",
                    t_end: float = 150.0, params=None, profile_every: int = 4) -> LyapunovTrace:
     """Evaluate a :class:`~drilltutor.sharp._modes.ModeCertificate` along a simulation.
 
@@ -162,7 +162,7 @@ def lyapunov_along(pm, cert, point: OperatingPoint, *, ic: str = "large",
         The mode certificate; of a nested certificate (``.first``, ``.second``) the second
         step is evaluated, whose decrease is claimed only inside the first level set.
     point
-        Its operating point.
+        The operating point of the simulation (the one ``pm`` was built for).
     ic
         Initial condition (:data:`IC_NAMES`; ``"large"`` starts outside the level set).
     t_end, params, profile_every
@@ -203,7 +203,7 @@ def _trace(pm, cert, samples: tuple, quad: NDArray[np.float64]) -> LyapunovTrace
                          v_max=cert.v_max)
 
 
-def mode_facts_along(pm, opts, point: OperatingPoint, *, ic: str = "rest",
+def mode_facts_along(point: OperatingPoint, pm, opts, *, ic: str = "rest",
                      t_end: float = 150.0, params=None) -> dict[str, float]:
     """Worst violation of each friction mode's facts on a simulated trajectory.
 
@@ -277,7 +277,7 @@ def _filters(pm, t, z, poles):
     return psi, eta, Gz
 
 
-def slope_facts_along(pm, opts, point: OperatingPoint, *, ic: str = "rest",
+def slope_facts_along(point: OperatingPoint, pm, opts, *, ic: str = "rest",
                       t_end: float = 150.0, params=None) -> dict[str, float]:
     """Worst violation of the slope certificate's facts on a simulated trajectory.
 
@@ -332,7 +332,7 @@ def slope_facts_along(pm, opts, point: OperatingPoint, *, ic: str = "rest",
     return out
 
 
-def slope_lyapunov_along(pm, cert, point: OperatingPoint, *, ic: str = "large",
+def slope_lyapunov_along(point: OperatingPoint, pm, cert, *, ic: str = "large",
                          t_end: float = 150.0, params=None,
                          profile_every: int = 4) -> LyapunovTrace:
     """Evaluate a :class:`drilltutor.sharp.SlopeCertificate` along a simulation.
@@ -347,7 +347,7 @@ def slope_lyapunov_along(pm, cert, point: OperatingPoint, *, ic: str = "large",
     cert
         The slope certificate.
     point
-        Its operating point.
+        The operating point of the simulation (the one ``pm`` was built for).
     ic, t_end, params, profile_every
         As :func:`lyapunov_along`.
 

@@ -18,6 +18,7 @@ from .. import validate
 from ..errors import ParameterError, ParameterTypeError
 from ..limits import Limits
 from ..lmi import DEFAULT_FORM
+from ..operating import Gains, OperatingPoint, as_gains
 from ..parameters import NormalizedParameters, normalize
 from ._lmi import StabilityCertificate, Theorem1LMI
 
@@ -108,7 +109,7 @@ def _upper_cap(cap, params, kp: float) -> float:
 
     if isinstance(cap, str):
         validate.choice("cap", cap, ("mu_max",))
-        return _mu_max(params, kp)
+        return _mu_max(Gains(kp=kp), params=params)
     return validate.positive("cap", cap)
 
 
@@ -171,7 +172,7 @@ def _trial(lo: float, hi: float | None, r: float, tol: float, mu_start: float,
     return 0.5 * (lo + hi)
 
 
-def decay_rate(N: int, kp: float, ki: float, *, tol: float = 1e-7,
+def decay_rate(N: int, gains: Gains | OperatingPoint | None = None, *, tol: float = 1e-7,
                cap: float | str | None = None, form: str = DEFAULT_FORM,
                params: NormalizedParameters | None = None,
                search: DecaySearch | None = None,
@@ -182,8 +183,9 @@ def decay_rate(N: int, kp: float, ki: float, *, tol: float = 1e-7,
     ----------
     N
         Projection order ``>= 0``.
-    kp, ki
-        PI gains (the paper's Eq. (9)), ``ki != 0``.
+    gains
+        The PI gains (the paper's Eq. (9); :class:`~drilltutor.Gains` or an
+        :class:`~drilltutor.OperatingPoint`; ``None``: the paper's), ``ki != 0``.
     tol
         Absolute width of the final bracket, ``> 0``.
     cap
@@ -214,6 +216,7 @@ def decay_rate(N: int, kp: float, ki: float, *, tol: float = 1e-7,
         raise ParameterTypeError("search must be a DecaySearch or None")
     mu_start, max_solves, method = search.mu_start, search.max_solves, search.method
     secant = method == "secant"
+    kp, ki = as_gains(gains)
     lmi = Theorem1LMI(params, kp, ki, N, form, limits=limits)
     hi = None if cap is None else _upper_cap(cap, params, lmi.m.kp)
     iters = 0

@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 from ..legendre import gauss_nodes, shifted_legendre_all
 from ..lmi import W_matrix, gamma_mu, he
 from ..parameters import NormalizedParameters, normalize
-from ._matrices import build_matrices, theta1
+from ._matrices import _build_matrices, theta1
 
 __all__ = ["IdentityCheck", "random_admissible_state", "lyapunov_identity"]
 
@@ -128,7 +128,7 @@ def lyapunov_identity(
     """
     if params is None:
         params = normalize()
-    m = build_matrices(params, kp, ki, N)
+    m = _build_matrices(params, kp, ki, N)
     rng = np.random.default_rng(seed)
     c, gam = params.c, params.gamma_t
     p, q, z1, z2 = random_admissible_state(params, m.kp, m.ki, degree, rng)

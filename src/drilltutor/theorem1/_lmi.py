@@ -31,8 +31,9 @@ from ..lmi import (
     solve,
     sym,
 )
+from ..operating import Gains, OperatingPoint, as_gains
 from ..parameters import NormalizedParameters, delay_robust
-from ._matrices import Q_N, S_N, Theorem1Matrices, build_matrices, theta_mu
+from ._matrices import Q_N, S_N, Theorem1Matrices, _build_matrices, theta_mu
 
 __all__ = ["VERDICTS", "DEFAULT_MARGIN_TOL", "StabilityCertificate", "Theorem1LMI", "stability"]
 
@@ -210,7 +211,7 @@ class Theorem1LMI:
         self.margin_tol = validate.positive("margin_tol", margin_tol)
         N = order(N)
         check_size(f"Theorem 1 LMI (N = {N})", 2 * (N + 1) + 4, 1, limits)  # before building
-        self.m = build_matrices(params, kp, ki, N)
+        self.m = _build_matrices(params, kp, ki, N)
         import cvxpy as cp  # heavy import kept local (and after the size check)
 
         self.params = self.m.params
@@ -276,7 +277,7 @@ class Theorem1LMI:
     def _set_gains(self, kp: float, ki: float) -> None:
         kp, ki = gains(kp, ki, need_equilibrium=True)
         if (kp, ki) != (self.m.kp, self.m.ki):
-            self.m = build_matrices(self.params, kp, ki, self.m.N)
+            self.m = _build_matrices(self.params, kp, ki, self.m.N)
         c = self.m.c
         tau = _scale(c, ki)
         kappa, a = c * ki * tau, c * (self.params.g + kp)
@@ -340,7 +341,7 @@ class Theorem1LMI:
         common = dict(
             certifies=_certifies(m.N, mu, self.form), status=info.status,
             solve_time=info.solve_time, N=m.N, kp=m.kp, ki=m.ki, mu=mu, form=self.form,
-            margin_tol=tol, delay_robust=bool(delay_robust(self.params, m.kp)),
+            margin_tol=tol, delay_robust=bool(delay_robust(Gains(kp=m.kp), params=self.params)),
         )
         if info.status != "optimal" or t is None or self.P.value is None:
             return StabilityCertificate(verdict=decide(info.status, {}, tol), margins={},
@@ -366,7 +367,8 @@ class Theorem1LMI:
         )
 
 
-def stability(N: int, kp: float, ki: float, *, mu: float = 0.0, form: str = DEFAULT_FORM,
+def stability(N: int, gains: Gains | OperatingPoint | None = None, *, mu: float = 0.0,
+              form: str = DEFAULT_FORM,
               params: NormalizedParameters | None = None,
               margin_tol: float = DEFAULT_MARGIN_TOL,
               limits: Limits | None = None) -> StabilityCertificate:
@@ -376,8 +378,9 @@ def stability(N: int, kp: float, ki: float, *, mu: float = 0.0, form: str = DEFA
     ----------
     N
         Projection order ``>= 0``.
-    kp, ki
-        PI gains of the paper's Eq. (9); ``ki != 0`` (the paper's Lemma 1).
+    gains
+        The PI gains of the paper's Eq. (9) (:class:`~drilltutor.Gains` or an
+        :class:`~drilltutor.OperatingPoint`; ``None``: the paper's); ``ki != 0`` (Lemma 1).
     mu
         Decay rate to certify, ``>= 0``.
     form
@@ -396,4 +399,5 @@ def stability(N: int, kp: float, ki: float, *, mu: float = 0.0, form: str = DEFA
     StabilityCertificate
         With ``verdict``, ``margins`` and ``delay_robust``.
     """
+    kp, ki = as_gains(gains)
     return Theorem1LMI(params, kp, ki, N, form, margin_tol=margin_tol, limits=limits).solve(mu)

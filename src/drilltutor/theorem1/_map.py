@@ -12,6 +12,7 @@ from .. import validate
 from ..errors import ParameterError
 from ..limits import Limits
 from ..lmi import DEFAULT_FORM, check_form, check_size, gains, order, rate
+from ..operating import Gains
 from ..parallel import map_jobs
 from ..parameters import NormalizedParameters, normalize
 from ._lmi import DEFAULT_MARGIN_TOL, Theorem1LMI
@@ -58,7 +59,7 @@ def _map_row(args: tuple) -> list[tuple[str, float]]:
     params, kp, kis, N, mu, form, margin_tol = args
     from ..parameters import mu_max as _mu_max
 
-    mu_k = mu[1] * _mu_max(params, kp) if isinstance(mu, tuple) else mu
+    mu_k = mu[1] * _mu_max(Gains(kp=kp), params=params) if isinstance(mu, tuple) else mu
     lmi = Theorem1LMI(params, kp, kis[0], N, form, margin_tol=margin_tol)
     out = []
     for ki in kis:
@@ -67,7 +68,7 @@ def _map_row(args: tuple) -> list[tuple[str, float]]:
     return out
 
 
-def stability_map(kps, kis, N: int, *, mu: float | str = 0.0, mu_fraction: float = 1.0,
+def stability_map(N: int, kps, kis, *, mu: float | str = 0.0, mu_fraction: float = 1.0,
                   form: str = DEFAULT_FORM, params: NormalizedParameters | None = None,
                   executor: Executor | None = None, progress: bool = True,
                   limits: Limits | None = None) -> StabilityMap:
@@ -75,10 +76,10 @@ def stability_map(kps, kis, N: int, *, mu: float | str = 0.0, mu_fraction: float
 
     Parameters
     ----------
-    kps, kis
-        1-D arrays of gains (``kp >= 0``, ``ki != 0``).
     N
         Projection order.
+    kps, kis
+        1-D arrays of gains (``kp >= 0``, ``ki != 0``): the grid's axes.
     mu
         Decay rate to certify: a float ``>= 0``, or ``"mu_max"`` for
         ``mu_fraction * mu_max(kp)`` (the paper's Eq. (23)) at each ``kp``.

@@ -28,6 +28,7 @@ from .. import validate
 from ..errors import ParameterTypeError
 from ..legendre import ell_matrix, lemma_matrices
 from ..lmi import DEFAULT_FORM, FORMS, check_form, gains, he, order
+from ..operating import Gains, OperatingPoint, as_gains
 from ..parameters import NormalizedParameters, normalize
 
 __all__ = [
@@ -97,7 +98,31 @@ class Theorem1Matrices:
         return E
 
 
-def build_matrices(
+def build_matrices(N: int, gains: Gains | OperatingPoint | None = None, *,
+                   params: NormalizedParameters | None = None) -> Theorem1Matrices:
+    """Assemble the constant matrices of the paper's Eq. (13) (derived orientation and signs).
+
+    Parameters
+    ----------
+    N
+        Projection order, ``N >= 0``.
+    gains
+        The PI gains of the paper's Eq. (9): :class:`~drilltutor.Gains` or an
+        :class:`~drilltutor.OperatingPoint` (its gains); ``None`` for the paper's.
+        ``ki = 0`` is allowed here since the matrices exist, but then the equilibrium of
+        Lemma 1 does not.
+    params
+        Normalised parameters (:func:`drilltutor.normalize`); ``None`` for the paper's.
+
+    Returns
+    -------
+    Theorem1Matrices
+    """
+    kp, ki = as_gains(gains)
+    return _build_matrices(params, kp, ki, N)
+
+
+def _build_matrices(
     params: NormalizedParameters | None, kp: float, ki: float, N: int
 ) -> Theorem1Matrices:
     """Assemble the constant matrices of the paper's Eq. (13) (derived orientation and signs).
