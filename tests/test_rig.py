@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 from scipy.optimize import brentq
 
-from drilltutor import PAPER_POINT, ParameterError, PhysicalParameters, normalize
+from drilltutor import PAPER_POINT, Gains, ParameterError, PhysicalParameters, normalize
 from drilltutor.rig import FIELDS, Rig, load_rig, parse_rig, shipped_rigs, template
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -174,7 +174,7 @@ def test_rig_explorer_frames_come_from_the_rig():
     from drilltutor.hopf import critical_omega0
 
     deep = load_rig("deep")
-    w_star = critical_omega0(*deep.point.gains, params=deep.params).omega0_critical
+    w_star = critical_omega0(deep.point.gains, params=deep.params).omega0_critical
     below = rig_frame("deep", 0.8 * w_star)
     above = rig_frame("deep", 1.5 * w_star, kp_factor=1.0, ki_factor=1.0)
     assert "linearised at" in below["summary"] and " unstable " in below["summary"]
@@ -218,12 +218,12 @@ def test_rig_flag_on_the_spectrum_and_hopf_equals_the_library():
     shallow = load_rig("shallow")
     kp, ki = shallow.point.gains
     out = _cli_json(["spectrum", "--rig", "shallow"])
-    v = spectral_verdict(shallow.params, kp, ki)
+    v = spectral_verdict(Gains(kp, ki), params=shallow.params)
     assert (out["kp"], out["ki"], out["stable"]) == (kp, ki, v.stable)
     assert out["decay_rate"] == pytest.approx(v.decay_rate, rel=1e-9)
     crit = _cli_json(["hopf", "--rig", "shallow"])
     assert crit["omega0_critical"] == pytest.approx(
-        critical_omega0(kp, ki, params=shallow.params).omega0_critical, rel=1e-9)
+        critical_omega0(Gains(kp, ki), params=shallow.params).omega0_critical, rel=1e-9)
 
 
 def test_rig_paper_equals_the_default_and_simulate_uses_the_rig():

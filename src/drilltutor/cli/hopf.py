@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import argparse
 
+from ..operating import Gains
 from ._common import add_gains, params_of
 
 
 def _hopf(args: argparse.Namespace) -> dict:
     from ..hopf import critical_omega0
-    r = critical_omega0(args.kp, args.ki, params=params_of(args))
+    r = critical_omega0(Gains(args.kp, args.ki), params=params_of(args))
     out = r.as_dict()
     del out["scan"]
     out["_table"] = [["quantity", "value"], ["status", r.status],

@@ -124,11 +124,12 @@ def two_sided(kps: Sequence[float] = TWO_SIDED_KPS, kis: Sequence[float] = TWO_S
     """
     from .. import region
     from .. import spectrum as sp
+    from ..operating import Gains
     from ..parameters import as_normalized
 
     p = as_normalized(params)
     kps, kis = np.asarray(kps, dtype=float), np.asarray(kis, dtype=float)
-    rates = np.array([[sp.true_decay_rate(p, a, b) for b in kis] for a in kps])
+    rates = np.array([[sp.true_decay_rate(Gains(a, b), params=p) for b in kis] for a in kps])
     mu = _median_rate(rates) if mu is None else float(mu)
     orders = tuple(orders)
     at_zero = region.fraction_by_order(kps, kis, orders, form="rigorous", params=p,
