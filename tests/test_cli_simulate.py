@@ -52,7 +52,7 @@ def test_paper_scheme_and_linear(capsys):
     "argv, word",
     [
         (["--cells", "1"], "cells"),
-        (["--t-end", "0"], "t_end"),
+        (["--t-end", "0"], "t-end"),
         (["--ki", "0"], "ki"),
         (["--scheme", "paper", "--dt", "1"], "CFL"),
         (["--dt", "0.001"], "dt"),
@@ -98,7 +98,7 @@ def test_diverging_run_is_marked(capsys):
 @pytest.mark.parametrize(
     "argv, words",
     [
-        (["--t-end", "1e9"], ("TiB", "limit")),
+        (["--t-end", "1e7"], ("GiB", "limit")),
         (["--cells", "1000000"], (" h,", "limit")),
     ],
 )

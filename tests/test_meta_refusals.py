@@ -65,9 +65,11 @@ def test_bound_curve_is_estimated_as_a_whole():
     from drilltutor import Limits, bound_curve
 
     small = Limits(seconds=60.0)
-    _refused_fast(lambda: bound_curve("ki", np.geomspace(1, 100, 400).tolist(), N=5,
+    _refused_fast(lambda: bound_curve(5, parameter="ki",
+                                      values=np.geomspace(1, 100, 400).tolist(),
                                       progress=False, limits=small), "bound_curve", "400")
-    _refused_fast(lambda: bound_curve("N", list(range(40)), progress=False),
+    _refused_fast(lambda: bound_curve(parameter="N", values=list(range(40)),
+                                      progress=False),
                   "bound_curve (N: 40 values)")
 
 
@@ -75,7 +77,7 @@ def test_sweep_omega0_is_estimated_as_a_whole():
     from drilltutor import Limits, SweepOptions, sweep_omega0
 
     _refused_fast(lambda: sweep_omega0(np.linspace(1, 10, 10**6)), "sweep_omega0", "1000000")
-    _refused_fast(lambda: sweep_omega0([2.0, 5.0], SweepOptions(t_end=1e5),
+    _refused_fast(lambda: sweep_omega0([2.0, 5.0], options=SweepOptions(t_end=1e5),
                                        limits=Limits(seconds=10.0)), "sweep_omega0")
 
 

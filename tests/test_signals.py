@@ -162,9 +162,10 @@ def signal_during_import(tmp_path: Path, module: str, argv: list[str], sig: int,
     ("numpy", signal.SIGTERM, 143, "drilltutor: terminated"),
     # the command line's modules, imported before main() starts
     ("argparse", signal.SIGINT, 130, "drilltutor: interrupted"),
-    # the solver, imported by the subcommand (inside main's handler)
-    ("cvxpy", signal.SIGINT, 130, "drilltutor stability: interrupted"),
-    ("cvxpy", signal.SIGTERM, 143, "drilltutor stability: terminated"),
+    # the solver, imported by the subcommand (inside main's handler): Theorem 1 is solved by
+    # Clarabel directly (cvxpy is only its reference path)
+    ("clarabel", signal.SIGINT, 130, "drilltutor stability: interrupted"),
+    ("clarabel", signal.SIGTERM, 143, "drilltutor stability: terminated"),
 ])
 def test_a_signal_during_the_imports_ends_the_run(tmp_path, module, sig, code, line):
     got, out, err = signal_during_import(tmp_path, module, ["stability", "--N", "0"], sig)

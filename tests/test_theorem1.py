@@ -359,10 +359,10 @@ def test_decay_rate_clarabel_direct_agrees_with_cvxpy(monkeypatch):
     from drilltutor.theorem1 import _decay
 
     for N in (0, 2):
-        a = t1.decay_rate(N, 1e-3, 10.0, params=P0, tol=1e-5)
+        a = t1.decay_rate(N, Gains(1e-3, 10.0), params=P0, tol=1e-5)
         with monkeypatch.context() as mp:
             mp.setattr(_decay, "Theorem1LMI", _CvxpyLMI)
-            b = t1.decay_rate(N, 1e-3, 10.0, params=P0, tol=1e-5)
+            b = t1.decay_rate(N, Gains(1e-3, 10.0), params=P0, tol=1e-5)
         assert a.certified and b.certified
         assert a.mu == pytest.approx(b.mu, abs=2e-5)
 

@@ -183,19 +183,19 @@ def methods(N: int = 5, point: OperatingPoint = PAPER_POINT,
     return compare_methods(N, point, params=params, methods=tuple(names), t_end=t_end)
 
 
-def bound_sweep(omega0s: Sequence[float] = SWEEP_OMEGA0, N: int = 5, *,
-                kp: float = PAPER_POINT.kp, ki: float = PAPER_POINT.ki,
+def bound_sweep(N: int = 5, gains=None, *, omega0s: Sequence[float] = SWEEP_OMEGA0,
                 params=None) -> BoundSweep:
     """:func:`drilltutor.sharp.best_bound` and the simulated attractor at each set point.
 
     Parameters
     ----------
-    omega0s
-        Set points [rad/s].
     N
         Legendre order.
-    kp, ki
-        Gains (default: the paper's).
+    gains
+        :class:`~drilltutor.operating.Gains` or an operating point (its gains; default: the
+        paper's).
+    omega0s
+        Set points [rad/s].
     params
         Normalised parameters (default: the paper's).
 
@@ -203,8 +203,10 @@ def bound_sweep(omega0s: Sequence[float] = SWEEP_OMEGA0, N: int = 5, *,
     -------
     BoundSweep
     """
+    from ..operating import as_gains
     from ..sharp import best_bound, simulated_attractor
 
+    kp, ki = as_gains(gains)
     points = tuple(OperatingPoint(float(w), kp, ki) for w in omega0s)
     return BoundSweep(N, points, tuple(best_bound(N, q, params=params) for q in points),
                       tuple(simulated_attractor(q, params=params) for q in points))
