@@ -208,6 +208,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt as exc:
         if debug:
             raise
+        from ._common import ignore_further_ctrl_c
+
+        ignore_further_ctrl_c()
         word = "terminated" if isinstance(exc, Terminated) else "interrupted"
         print(f"drilltutor {command}: {word}", file=sys.stderr)
         return EXIT_TERMINATED if isinstance(exc, Terminated) else EXIT_INTERRUPTED

@@ -13,7 +13,8 @@ import numpy as np
 from ..parameters import CONVENTIONS
 from ..validate import KI_MAX, KP_MAX, RATE_MAX
 
-__all__ = ["format_float", "to_jsonable", "render_table", "emit", "add_gains", "add_convention",
+__all__ = ["ignore_further_ctrl_c",
+           "format_float", "to_jsonable", "render_table", "emit", "add_gains", "add_convention",
            "add_order", "real_flag", "FLAG_RANGES", "add_rig", "resolve_rig"]
 
 #: Smallest nonzero magnitude a real flag accepts: below it a value is rounding noise (and a
@@ -254,3 +255,25 @@ def emit(result: Mapping[str, Any], as_json: bool) -> str:
     if tables and isinstance(tables[0][0], Sequence) and not isinstance(tables[0][0], str):
         return "\n\n".join(render_table(t) for t in tables)
     return render_table(tables)
+
+
+def ignore_further_ctrl_c() -> None:
+    """Once a run is interrupted, a further Ctrl-C no longer interrupts its ending.
+
+    The handler that caught the first ``KeyboardInterrupt`` still has to remove partial files,
+    end pool workers and print its line; a second SIGINT landing there would raise again out of
+    the unwinding and end the process by the signal (exit -2) instead of with 130.  Only in the
+    ``drilltutor`` command's own process: a caller of :func:`drilltutor.cli.main` (a test, a
+    script) keeps its Ctrl-C.
+
+    Returns
+    -------
+    None
+    """
+    import signal
+    import threading
+
+    from .._startup import launched_as_cli
+
+    if launched_as_cli() and threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGINT, signal.SIG_IGN)

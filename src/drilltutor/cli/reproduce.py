@@ -443,6 +443,7 @@ def _run(args: argparse.Namespace) -> dict:
     only = None
     if args.only:
         only = [s.strip() for s in args.only.split(",") if s.strip()]
+    from ._common import ignore_further_ctrl_c
     from ._executor import check_workers, scheduler_executor
 
     check_workers(args.workers, args.scheduler)
@@ -452,6 +453,7 @@ def _run(args: argparse.Namespace) -> dict:
                 result = reproduce(args.outdir, quick=args.quick, only=only,
                                    progress=not args.no_progress, executor=executor)
             except KeyboardInterrupt as exc:
+                ignore_further_ctrl_c()
                 word = "terminated" if type(exc).__name__ == "Terminated" else "interrupted"
                 print(f"drilltutor reproduce: {word}; no output written", file=sys.stderr)
                 raise SystemExit(143 if word == "terminated" else 130) from None
@@ -469,6 +471,7 @@ def _run(args: argparse.Namespace) -> dict:
         result = reproduce(args.outdir, quick=args.quick, only=only,
                            progress=not args.no_progress, executor=executor)
     except KeyboardInterrupt as exc:  # SIGINT, or SIGTERM (the CLI's Terminated)
+        ignore_further_ctrl_c()
         if executor is not None:
             _stop_pool(executor)
             executor = None
