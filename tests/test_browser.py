@@ -577,3 +577,31 @@ def test_page_weight():
                 heavy.append(f"{doc} @{reader}: {packed / 1e6:.2f} MB gzipped, "
                              f"own {own / 1e6:.2f} MB")
     assert not heavy, heavy
+
+
+#: a link that names a numbered item of another chapter: "Theorem 7.1", "(7.9)"
+NUMBERED_LINK = re.compile(
+    r'<a class="reference internal" href="([0-9a-z_]+\.html)"[^>]*>(?:<span[^>]*>)?'
+    r"((?:Theorem|Corollary|Lemma|Definition|Assumption|Proposition|Criterion|Figure|Table)"
+    r" \d+\.\d+|\(\d+\.\d+\))(?:</span>)?</a>")
+
+
+def test_chapter_links_name_what_the_target_numbers():
+    """A reference to another chapter is a plain link naming its number (jupyterlab-myst
+    resolves only a notebook's own labels, tests/test_book_source.py); the number must be one
+    the linked page shows, so a renumbered chapter cannot leave a stale "Theorem 7.1"."""
+    if not (HTML / "index.html").exists():
+        pytest.skip("no build")
+    stale, seen = [], 0
+    for page in sorted((HTML / "book").glob("*.html")):
+        for target, text in NUMBERED_LINK.findall(page.read_text()):
+            seen += 1
+            body = re.sub(r"<[^>]+>", "", (page.parent / target).read_text())
+            body = re.sub(r"\s+", " ", body.replace("&nbsp;", " "))
+            number = text.strip("()")
+            shown = (text in body if text.startswith("(")
+                     else re.search(rf"{re.escape(text)}\b", body) is not None)
+            if not shown or number not in body:
+                stale.append(f"{page.name}: link {text!r} to {target}, which shows no such number")
+    assert seen, "no numbered chapter link found: the pattern no longer matches the build"
+    assert not stale, stale

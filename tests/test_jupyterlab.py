@@ -30,10 +30,11 @@ Records: ``_build/jupyterlab/<notebook>.json`` (run time, answer times, requests
 screenshots ``_build/screenshots/jupyterlab/<notebook>.png`` (whole notebook) and
 ``<notebook>-explorer<k>.png``.
 
-Until every chapter has its explorer, ``DT_ALLOW_NO_EXPLORER=1`` lets a notebook *without*
-any ``.dt-explorer`` skip (after all its other checks passed); without it, a chapter with no
-explorer fails.  Findings behind these checks: ``/work/JLAB_FINDINGS.md`` (what
-jupyterlab-myst 2.7 renders and what it shows raw).
+A chapter must have an explorer, except those in :data:`NO_EXPLORER` (with the reason): they
+pass every other check.  A move that needs more than ``ANSWER_BUDGET_S`` must show
+"computing…" by then (a heavier setting says it is busy) and answer within
+:data:`HEAVY_BUDGET_S`; such moves are recorded as ``heavy``.  Findings behind these checks:
+``tests/jupyterlab_myst_findings.md`` (what jupyterlab-myst 2.7 renders and what it shows raw).
 """
 
 from __future__ import annotations
@@ -64,13 +65,20 @@ SHOTS = ROOT / "_build" / "screenshots" / "jupyterlab"
 #: 09b) from chapter 2 on
 NOTEBOOKS = sorted(p.relative_to(ROOT).as_posix()
                    for p in (ROOT / "book").glob("[0-9][0-9]*_*.ipynb") if int(p.name[:2]) >= 2)
+#: chapters with no explorer of their own, and why
+NO_EXPLORER = {
+    "book/09b_beyond.ipynb": "its sharper methods are the method control of chapter 9's explorer",
+}
 RUN_TIMEOUT_S = 420        # one notebook's Restart & Run All (the slowest chapter runs ~80 s)
 ANSWER_BUDGET_S = 10.0     # an explorer answers in 1 s at its defaults; margin for a loaded CI
+#: a heavier setting (e.g. chapter 9's "nested" method: 12 s of CPU at N = 5) must show that it
+#: is busy ("computing…") within ANSWER_BUDGET_S, then answer within this
+HEAVY_BUDGET_S = 120.0
 #: requests leaving 127.0.0.1 that may be blocked without failing the test (none so far:
 #: JupyterLab 4.7, jupyterlab-myst, jupyterlab-plotly, ipywidgets, anywidget ask for nothing)
 IGNORABLE = re.compile(r"^$")
 
-#: roles and directives jupyterlab-myst 2.7 renders (checked by hand, /work/JLAB_FINDINGS.md)
+#: roles and directives jupyterlab-myst 2.7 renders (tests/jupyterlab_myst_findings.md)
 LAB_ROLES = {"eq", "numref", "prf:ref", "ref", "eval", "math", "sub", "sup", "abbr", "term",
              "underline", "strike", "smallcaps", "kbd", "code"}
 LAB_DIRECTIVES = {"prf:theorem", "prf:definition", "prf:lemma", "prf:proof", "prf:corollary",
@@ -179,6 +187,26 @@ def lab():
 
 
 @pytest.fixture(scope="session")
+def lab_tab(lab, lab_browser):
+    """A function returning this process's JupyterLab tab, made (again) when needed."""
+    url, token, _ = lab
+    holder: dict = {}
+
+    def get() -> LabTab:
+        tab = holder.get("tab")
+        if tab is None or not tab.alive():
+            if tab is not None:
+                tab.close()
+            tab = holder["tab"] = LabTab(lab_browser, url, token)
+            print(f"\nJupyterLab loaded in {tab.load_s:.1f} s")
+        return tab
+
+    yield get
+    if holder.get("tab"):
+        holder["tab"].close()
+
+
+@pytest.fixture(scope="session")
 def lab_browser():
     if not Path(CHROMIUM).exists():
         pytest.fail("Debian's chromium is not installed (tools/dev.sh test installs it)")
@@ -255,11 +283,61 @@ def _menu(page, menu: str, item: str) -> None:
                  has_text=item).first.click()
 
 
-def open_notebook(page, url: str, token: str, rel: str, workspace: str) -> float:
-    """Open ``rel`` in a fresh workspace; wait for its kernel to be idle; return seconds."""
+class LabTab:
+    """One JupyterLab tab (an offline browser context) per test process, reused by every
+    chapter: loading JupyterLab itself costs 20-40 s of a 2-core machine, once."""
+
+    def __init__(self, browser, url: str, token: str):
+        self.ctx, self.blocked = offline_context(browser, url)
+        self.page = self.ctx.new_page()
+        self.console: list[str] = []
+        self.page.on("console",
+                     lambda m: self.console.append(m.text) if m.type == "error" else None)
+        self.page.on("pageerror", lambda e: self.console.append(str(e)))
+        t0 = time.perf_counter()
+        self.page.goto(f"{url}/lab/workspaces/t-{secrets.token_hex(4)}?reset&token={token}",
+                       wait_until="domcontentloaded", timeout=180000)
+        self.page.wait_for_function("() => window.jupyterapp !== undefined", timeout=180000)
+        self.page.evaluate("async () => { await window.jupyterapp.restored; }")
+        self.load_s = time.perf_counter() - t0
+
+    def alive(self) -> bool:
+        return not self.page.is_closed()
+
+    def fresh(self) -> None:
+        """Close every document unsaved (the copy is thrown away) and shut its kernel down;
+        forget the requests and console errors seen so far."""
+        self.page.evaluate(CLOSE_ALL_JS)
+        self.page.wait_for_function(
+            "() => !document.querySelector('.jp-NotebookPanel')", timeout=60000)
+        self.blocked.clear()
+        self.console.clear()
+
+    def close(self) -> None:
+        with contextlib.suppress(Exception):
+            self.ctx.close()
+
+
+#: close every document without the "save changes?" dialog, then shut every kernel down
+CLOSE_ALL_JS = r"""
+async () => {
+  const app = window.jupyterapp;
+  for (const w of Array.from(app.shell.widgets('main'))) {
+    if (w.context && w.context.model) w.context.model.dirty = false;
+    w.dispose();
+  }
+  await app.serviceManager.sessions.refreshRunning();
+  await app.serviceManager.sessions.shutdownAll();
+}
+"""
+
+
+def open_notebook(page, rel: str) -> float:
+    """Open ``rel`` in the tab (as File > Open would); wait for its kernel to be idle; return
+    seconds."""
     t0 = time.perf_counter()
-    page.goto(f"{url}/lab/workspaces/{workspace}/tree/{rel}?reset&token={token}",
-              wait_until="domcontentloaded", timeout=180000)
+    page.evaluate("async (path) => { const app = window.jupyterapp; app.shell.collapseLeft();"
+                  " await app.commands.execute('docmanager:open', {path}); }", rel)
     page.wait_for_selector(".jp-NotebookPanel .jp-Notebook .jp-Cell", timeout=120000)
     deadline = time.monotonic() + 120
     while True:
@@ -432,11 +510,15 @@ def drive_explorers(page, shot_prefix: Path) -> tuple[list[dict], list[str]]:
                 continue
             seen_busy = False
             status = ""
-            while time.perf_counter() - t0 < ANSWER_BUDGET_S:
+            budget = ANSWER_BUDGET_S
+            while time.perf_counter() - t0 < budget:
                 status = _status(box)
                 seen_busy |= "computing" in status
                 if _count(status) > before:
                     break
+                if seen_busy and budget == ANSWER_BUDGET_S and (
+                        time.perf_counter() - t0 > ANSWER_BUDGET_S - 0.1):
+                    budget = HEAVY_BUDGET_S  # busy, and it says so: a heavier setting
                 time.sleep(0.02)
             wall = time.perf_counter() - t0
             after = _count(status)
@@ -445,13 +527,15 @@ def drive_explorers(page, shot_prefix: Path) -> tuple[list[dict], list[str]]:
                    "counter_before": before, "counter_after": after,
                    "wall_s": round(wall, 3), "status": status,
                    "reported_s": float(m.group(1)) if m else None,
-                   "cached": "from the cache" in status, "saw_computing": seen_busy}
+                   "cached": "from the cache" in status, "saw_computing": seen_busy,
+                   "heavy": wall > ANSWER_BUDGET_S}
             records.append(rec)
             print(f"  explorer {i} control {j} ({label}, {how}): {status!r}, "
                   f"{wall:.2f} s in the browser")
             if after <= before:
                 problems.append(f"explorer {i} control {j} ({label}): no new answer within "
-                                f"{ANSWER_BUDGET_S:.0f} s (status {status!r})")
+                                f"{budget:.0f} s (status {status!r}"
+                                + ("" if seen_busy else ", never showed that it was busy") + ")")
         box.screenshot(path=f"{shot_prefix}-explorer{i}.png")
     return records, problems
 
@@ -476,8 +560,7 @@ def test_chapters_found():
 
 
 @pytest.mark.parametrize("rel", NOTEBOOKS)
-def test_chapter_runs_in_jupyterlab(lab, lab_browser, rel):
-    url, token, log_path = lab
+def test_chapter_runs_in_jupyterlab(lab_tab, rel):
     nb = json.loads((ROOT / rel).read_text())
     name = Path(rel).stem
     OUT.mkdir(parents=True, exist_ok=True)
@@ -488,15 +571,12 @@ def test_chapter_runs_in_jupyterlab(lab, lab_browser, rel):
         problems.append(f"kernelspec name {ks!r}: JupyterLab asks for a kernel (no kernelspec) "
                         "or starts none (unknown name); use 'python3'")
 
-    ctx, blocked = offline_context(lab_browser, url)
-    page = ctx.new_page()
-    console: list[str] = []
-    page.on("console", lambda m: console.append(m.text) if m.type == "error" else None)
-    page.on("pageerror", lambda e: console.append(str(e)))
+    tab = lab_tab()
+    tab.fresh()
+    page, blocked, console = tab.page, tab.blocked, tab.console
     record: dict = {"notebook": rel}
     try:
-        record["open_s"] = round(open_notebook(page, url, token, rel, f"t-{name}"), 2)
-        page.keyboard.press("Control+b")  # hide the file browser: the notebook gets the width
+        record["open_s"] = round(open_notebook(page, rel), 2)
         run_s, state = run_all(page, rel)
         record.update(run_all_s=round(run_s, 2), cells=state["total"], ran=state["counted"])
         print(f"\n{rel}: opened in {record['open_s']:.1f} s, Run All {run_s:.1f} s "
@@ -522,14 +602,12 @@ def test_chapter_runs_in_jupyterlab(lab, lab_browser, rel):
             record["answer_wall_s"] = {"median": walls[len(walls) // 2], "max": walls[-1]}
     finally:
         real = [u for u in blocked if not IGNORABLE.search(u)]
-        record.update(blocked=blocked, console_errors=console[:20], problems=problems)
+        record.update(blocked=list(blocked), console_errors=console[:20], problems=problems)
         (OUT / f"{name}.json").write_text(json.dumps(record, indent=1))
-        page.close()
-        ctx.close()
     if real:
         problems.append(f"requests leaving localhost: {real[:4]}")
     assert not problems, f"{rel} in JupyterLab:\n  " + "\n  ".join(problems)
-    if not audit["explorers"]:
-        if os.environ.get("DT_ALLOW_NO_EXPLORER") == "1":
-            pytest.skip(f"{rel}: no live explorer (.dt-explorer) yet; DT_ALLOW_NO_EXPLORER=1")
+    if rel in NO_EXPLORER:
+        assert not audit["explorers"], f"{rel} has an explorer now: drop it from NO_EXPLORER"
+    elif not audit["explorers"]:
         pytest.fail(f"{rel}: no live explorer (.dt-explorer) after Run All")
