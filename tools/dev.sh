@@ -54,15 +54,15 @@ case "${1:-}" in
     step "unit tests" "$VENV/bin/pytest" -q -n 2 tests -m "not browser"
     step "nbval" "$VENV/bin/pytest" -q -n 2 --dist loadfile --nbval-lax \
       --nbval-sanitize-with tests/nbval_sanitize.cfg book
-    # the browser check, in Debian's chromium: the built book at 1280 and 390 px
-    # (tests/test_browser.py reads _build/html).  The JupyterLab check (every chapter run in a
-    # real JupyterLab, offline: tests/test_jupyterlab.py) is not in this command yet: it has not
-    # passed on every chapter (issue 16).  Run it with
-    #   .venv/bin/pytest -q -n 2 tests/test_jupyterlab.py -m browser
+    # the browser checks, in Debian's chromium: the built book at 1280 and 390 px
+    # (tests/test_browser.py reads _build/html), then every chapter run in a real JupyterLab
+    # on localhost, offline (tests/test_jupyterlab.py: Restart & Run All, no raw MyST,
+    # solutions folded, every explorer control answers)
     ensure_chromium
     step "book build" build_book
     DRILLTUTOR_BOOK_BUILT=1 step "static book in chromium" \
       "$VENV/bin/pytest" -q -n 2 tests/test_browser.py -m browser
+    step "chapters in JupyterLab" "$VENV/bin/pytest" -q -n 2 tests/test_jupyterlab.py -m browser
     ;;
   *)
     echo "usage: bash tools/dev.sh book|test" >&2
