@@ -22,12 +22,14 @@ import time
 
 from drilltutor.explorers import available
 
-#: per explorer, the heaviest setting a reader can choose (beyond the defaults)
+#: per explorer, the heaviest setting a reader can choose (beyond the defaults); a list gives
+#: several (one row each after the first)
 HEAVIEST = {
     "lumped_explorer": {"omega0": 25.0, "kp": 1e-4},
     "distributed_explorer": {"cells": 320},
     "theorem1_explorer": {"N": 5},
-    "practical_explorer": {"N": 8},
+    "practical_explorer": [{"N": 8}, {"method": "shifted"}, {"method": "nested"},
+                           {"N": 8, "method": "nested"}],
     "closed_loop_explorer": {"delay": 0.1},
     "bode_explorer": {"gamma_t": 2.0},
     "design_explorer": {"kp": 1e-2},
@@ -81,14 +83,19 @@ def main() -> int:
         ex = factory()
         first = ex.respond(**_nudged(ex, 99, {})).seconds
         d, dc = _times(ex, args.repeat, {})
-        heavy = HEAVIEST.get(name, {})
-        h, hc = _times(ex, max(1, args.repeat // 2), heavy) if heavy else ([], [])
-        rows.append((name, f"{row_load:.1f}", f"{first:.3f}", f"{min(d):.3f}",
-                     f"{statistics.median(d):.3f}", f"{statistics.median(dc):.3f}",
-                     "0.5" if name in SIMULATIONS else "1.0",
-                     ", ".join(f"{k}={v:g}" for k, v in heavy.items()) or "-",
-                     f"{min(h):.3f}" if h else "-",
-                     f"{statistics.median(hc):.3f}" if hc else "-"))
+        settings = HEAVIEST.get(name, {})
+        settings = settings if isinstance(settings, list) else [settings]
+        for k, heavy in enumerate(settings):
+            h, hc = _times(ex, max(1, args.repeat // 2), heavy) if heavy else ([], [])
+            cells = ((name, f"{row_load:.1f}", f"{first:.3f}", f"{min(d):.3f}",
+                      f"{statistics.median(d):.3f}", f"{statistics.median(dc):.3f}",
+                      "0.5" if name in SIMULATIONS else "1.0") if k == 0
+                     else (name, f"{os.getloadavg()[0]:.1f}", *(["″"] * 5)))
+            rows.append((*cells,
+                         ", ".join(f"{a}={v:g}" if not isinstance(v, str) else f"{a}={v}"
+                                   for a, v in heavy.items()) or "-",
+                         f"{min(h):.3f}" if h else "-",
+                         f"{statistics.median(hc):.3f}" if hc else "-"))
     widths = [max(len(str(r[i])) for r in (head, *rows)) for i in range(len(head))]
     for r in (head, *rows):
         print("  ".join(str(v).ljust(w) for v, w in zip(r, widths, strict=True)))
