@@ -195,3 +195,17 @@ def test_parse_grid_and_options():
     with pytest.raises(ParameterError, match="N"):
         A.AnalyzeOptions(N=20)
     assert math.isfinite(A.AnalyzeOptions().decay_tol)
+
+
+@pytest.mark.parametrize("name", ["paper", "shallow", "deep"])
+def test_every_set_point_of_a_rig_range_is_analysed(name):
+    """The ends of each shipped rig's own set-point range are analysed: near rest the friction
+    law is steep (the deep rig's linearised slope at 2 rad/s is -1017, which a range check
+    of +-1000 once refused, failing ``analyze deep --omega0 2:12:3``)."""
+    rig = load_rig(name)
+    lo, hi = rig.omega0_range
+    out = A.analyze(rig, [lo, hi], options=A.AnalyzeOptions(N=0, bound="none", t_end=10.0,
+                                                           cells=20))
+    low = out.set_points[0]
+    assert low.omega0 == lo and isinstance(low.linearised["stable"], bool)
+    assert low.linearised["friction_slope"] < -500  # steep near rest, and still analysed

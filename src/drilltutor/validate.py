@@ -46,8 +46,10 @@ KI_MAX = 1e8
 #: Largest decay rate ``mu`` [1/s] a certificate is asked for (the paper's ``mu_max`` is
 #: below 0.01; the exact decay rate of any loop here below 10).
 RATE_MAX = 100.0
-#: Largest ``|friction_slope|`` of a linearisation (normalised; the paper's law: below 1).
-SLOPE_MAX = 1e3
+#: Largest ``|friction_slope|`` of a linearisation (normalised).  The friction laws here are
+#: steep near rest: the paper's law gives -676 at 2 rad/s, the deep rig's -1017 (in its own
+#: set-point range); the spectrum stays fast well beyond (tested at 1e5).
+SLOPE_MAX = 1e5
 
 
 def _type_name(value: Any) -> str:
