@@ -107,8 +107,9 @@ def _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf,
             if mf == 0 and abs(Kd * w1) <= bound:
                 Ff = Kd * w1
             elif mf == 0:
+                # (mf, not a literal 0: one compiled version of the event step)
                 z1f, mf, Ff, sf = _event_step(
-                    0.0, 0, w0, w1, dt, nsub, c, (k - 1) * dt, ev_t, ev_k, ev_n, i
+                    0.0, mf, w0, w1, dt, nsub, c, (k - 1) * dt, ev_t, ev_k, ev_n, i
                 )
             else:
                 zc, fa = z1f, sf
@@ -148,7 +149,7 @@ def _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf,
                 R[i, 3, j] = field_energy(u, Uinf[i], wflat) + e
             R[i, 4, j] = Ff
             R[i, 5, j] = 1.0 if (mf == 0 and not linear) else 0.0
-    U[i] = u
+    _store(U, i, u)
     z1[i], z2[i], slope[i], mode[i], F[i], kdone[i] = z1f, z2f, sf, mf, Ff, k
 
 
@@ -233,8 +234,16 @@ def _run_first_order(U, z1, z2, F, kdone, alive, div_t, mem, c, fo, ints, Uinf, 
                     R[i, 3, j] = field_energy(u, Uinf[i], wflat) + e
                 R[i, 4, j] = Ff
                 R[i, 5, j] = 1.0 if (not linear and abs(z1f) <= kick) else 0.0
-        U[i] = u
+        _store(U, i, u)
         z1[i], z2[i], F[i], kdone[i] = z1f, z2f, Ff, k
+
+
+def _store(U, i, u):
+    """``U[i] = u`` element by element (a slice assignment would compile numba's shape
+    check with its error message: string formatting, about half of a cold compile)."""
+    for r in range(u.shape[0]):
+        for jj in range(u.shape[1]):
+            U[i, r, jj] = u[r, jj]
 
 
 def field_energy(u, uinf, wflat):
@@ -322,7 +331,8 @@ def _compiled_parts():
     )
     # the energy sum may be reassociated (vectorised); the step itself is not
     energy = njit(fastmath={"reassoc", "nsz", "contract"})(field_energy)
-    return mag, slope, ev, energy
+    store = njit(inline="always")(_store)
+    return mag, slope, ev, energy, store
 
 
 @functools.cache
@@ -332,7 +342,7 @@ def compiled():
     first call: a single run never compiles the parallel driver)."""
     import numba
 
-    mag, slope, ev, energy = _compiled_parts()
+    mag, slope, ev, energy, store = _compiled_parts()
     member = njit(
         _rebind(
             _run_member,
@@ -340,6 +350,7 @@ def compiled():
             slip_slope=slope,
             slip_magnitude=mag,
             field_energy=energy,
+            _store=store,
         )
     )
     serial = njit(_rebind(_run_serial, _run_member=member))
@@ -352,8 +363,9 @@ def compiled():
 @functools.cache
 def compiled_first_order():
     """The compiled first-order scheme (:func:`_run_first_order`)."""
-    mag, _, _, energy = _compiled_parts()
-    return njit(_rebind(_run_first_order, slip_magnitude=mag, field_energy=energy))
+    mag, _, _, energy, store = _compiled_parts()
+    return njit(_rebind(_run_first_order, slip_magnitude=mag, field_energy=energy,
+                        _store=store))
 
 
 def threads() -> int:
