@@ -126,8 +126,8 @@ def _six_z1() -> list:
 
 
 def test_concurrent_batches_from_threads(launches):
-    """Python threads running batches at once (one at a time launches numba's threads, the
-    others run the serial kernel) get the results of one run at a time."""
+    """Python threads running batches at once (one at a time launches threads, the others
+    run the serial kernel) get the results of one run at a time."""
     from concurrent.futures import ThreadPoolExecutor
 
     ref = _six_z1()
@@ -150,6 +150,20 @@ def test_batch_in_a_forked_child_of_a_threaded_process(launches):
     with ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("fork")) as ex:
         out = ex.submit(_six_z1).result(timeout=300)
     assert all(np.array_equal(a, b) for a, b in zip(ref, out, strict=True))
+
+
+def test_kernels_compile_for_one_signature_each(launches):
+    """A single run and a threaded batch share one compiled driver (a second signature is a
+    second compile of the whole kernel in a fresh process; the functions it calls are
+    checked where they are compiled, tests/test_soundness.py, no cache)."""
+    pytest.importorskip("numba")
+    from drilltutor.models import _kernel
+
+    simulate(scheme=NUMBA, t_end=2.0)
+    simulate(_SIX[:2], scheme=NUMBA, t_end=2.0)
+    if _kernel.threads() > 1:
+        assert launches
+    assert len(_kernel.compiled().signatures) == 1, _kernel.compiled().signatures
 
 
 def test_batch_over_points_and_over_initial_conditions():

@@ -232,9 +232,16 @@ def test_eigen_recheck_of_a_nan_matrix_is_nan():
 _NO_LOCATOR = """
 import numba.core.caching as c
 c.CacheImpl._locator_classes = []  # as with a read-only install, home and NUMBA_CACHE_DIR
-from drilltutor.models import Filippov, simulate
+from drilltutor.models import Filippov, simulate, _kernel
+from drilltutor.operating import OperatingPoint
 r = simulate(scheme=Filippov(cells=10, backend="numba"), t_end=1.0)
 print("ok", r.diverged)
+_kernel.PARALLEL_MIN_WORK = 0  # the batch on threads (with two of them or more)
+simulate([OperatingPoint(), OperatingPoint(omega0=1.0)], scheme=Filippov(cells=10), t_end=5.0)
+run = _kernel.compiled()
+member = run.py_func.__globals__["_run_member"]
+print(len(run.signatures), len(member.signatures),
+      len(member.py_func.__globals__["_event_step"].signatures))
 """
 
 
@@ -251,7 +258,9 @@ def test_simulate_without_any_cache_locator():
     directory, the home cache and NUMBA_CACHE_DIR are all read-only) is not a failure."""
     r = _run_python(_NO_LOCATOR, {})
     assert r.returncode == 0, r.stderr
-    assert r.stdout.split() == ["ok", "False"]
+    # and each kernel function compiled for one signature only (the cold start compiles
+    # each once: no literal or unsigned argument compiling a second version)
+    assert r.stdout.split() == ["ok", "False", "1", "1", "1"]
 
 
 def test_simulate_with_a_read_only_cache_dir(tmp_path):

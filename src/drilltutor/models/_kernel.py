@@ -6,10 +6,17 @@ functions of :mod:`._bit` and the friction branch of :mod:`drilltutor.friction` 
 compiled from their own source, so the friction law stays written once.  numba is imported
 on first use only.
 
-One compiled member step, two drivers: a serial loop over the members (single runs, one
-thread) and a ``prange`` loop sharing them among numba's threads (``parallel=True``).  Each
-member touches only its own rows and scratch, so the threaded batch is bitwise the serial
-one.  Within a member the loops over the nodes are already vectorised (SIMD) by LLVM.
+One compiled member step and one compiled driver, a loop over a range of members that
+releases the GIL (``nogil``): a single run calls it on its one member; a batch calls it on
+one member at a time from a few Python threads (no ``parallel=True`` driver: its compile
+cost as much as the rest of the kernel's).  Each member touches only its own rows and
+scratch, so the threaded batch is bitwise the serial one.  Within a member the loops over
+the nodes are already vectorised (SIMD) by LLVM.
+
+Cold start: every kernel is compiled for the one signature its stepper passes (arrays of a
+fixed dtype and layout, no literal arguments), and the kernels avoid numba features whose
+implementation compiles much more than they do (a slice assignment compiles its shape
+check's error message, string formatting included).
 """
 
 from __future__ import annotations
@@ -36,8 +43,8 @@ __all__ = ["available", "threads", "KernelStepper", "FirstOrderKernelStepper", "
 EVENT_CAPACITY = 4 * MAX_EVENTS_PER_STEP
 #: Members a thread takes at a time in a parallel batch.  Members differ in cost (stick-slip
 #: events) and a thread may share its core with other processes: handing out one member at
-#: a time lets the other threads take up the slack (numba's default splits the batch into
-#: one equal block per thread up front).
+#: a time lets the other threads take up the slack (rather than one equal block per thread
+#: up front).
 CHUNK = 1
 #: Least work (member-steps x nodes) of a kernel call worth a thread launch, a few
 #: milliseconds of serial work: a launch costs tens of microseconds on idle cores and up to
@@ -153,25 +160,11 @@ def _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf,
     z1[i], z2[i], slope[i], mode[i], F[i], kdone[i] = z1f, z2f, sf, mf, Ff, k
 
 
-# ``prange`` is numba's in the compiled parallel driver (see compiled); plain ``range``
-# here so that the module imports without numba
-prange = range
-
-
-def _run_serial(U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf, wflat,
-                c, ints, R, ev_t, ev_k, ev_n):  # fmt: skip
-    """Every live member advanced by :func:`_run_member`, one after the other."""
-    for i in range(U.shape[0]):
-        if alive[i]:
-            _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf,
-                        wflat, c, ints, R, ev_t, ev_k, ev_n)  # fmt: skip
-
-
-def _run_parallel(U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf, wflat,
-                  c, ints, R, ev_t, ev_k, ev_n):  # fmt: skip
-    """As :func:`_run_serial`, the members shared among numba's threads (each member is
-    stepped by the same compiled code on one thread: results are those of the serial run)."""
-    for i in prange(U.shape[0]):
+def _run_range(i0, i1, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf, wflat,
+               c, ints, R, ev_t, ev_k, ev_n):  # fmt: skip
+    """Every live member of ``i0 <= i < i1`` advanced by :func:`_run_member`, one after the
+    other (compiled ``nogil``: Python threads run it on different members at once)."""
+    for i in range(i0, i1):
         if alive[i]:
             _run_member(i, U, z1, z2, mode, F, slope, kdone, alive, div_t, cst, M, Uinf,
                         wflat, c, ints, R, ev_t, ev_k, ev_n)  # fmt: skip
@@ -294,7 +287,7 @@ def _drop_stale_cache() -> None:
 def njit(fn=None, **options):
     """``numba.njit`` with the options every kernel of this package shares: the one place
     that decides caching (``cache=True``: compiled once per machine, loaded from the cache
-    by later processes).  Used bare (``njit(f)``) or with options (``njit(parallel=True)``).
+    by later processes).  Used bare (``njit(f)``) or with options (``njit(nogil=True)``).
     Without a writable cache location (a read-only install with a read-only home and
     ``NUMBA_CACHE_DIR``: numba's "cannot cache function ... no locator available") the
     kernel compiles in every process instead of failing.
@@ -337,11 +330,8 @@ def _compiled_parts():
 
 @functools.cache
 def compiled():
-    """The compiled Filippov kernels ``(serial, parallel)`` (numba imported and the
-    functions set up on first call; each is compiled, or loaded from the cache, on its own
-    first call: a single run never compiles the parallel driver)."""
-    import numba
-
+    """The compiled Filippov driver :func:`_run_range` (numba imported and the functions set
+    up on first call; compiled, or loaded from the cache, on its own first call)."""
     mag, slope, ev, energy, store = _compiled_parts()
     member = njit(
         _rebind(
@@ -353,11 +343,7 @@ def compiled():
             _store=store,
         )
     )
-    serial = njit(_rebind(_run_serial, _run_member=member))
-    parallel = njit(parallel=True)(
-        _rebind(_run_parallel, _run_member=member, prange=numba.prange)
-    )
-    return serial, parallel
+    return njit(nogil=True)(_rebind(_run_range, _run_member=member))
 
 
 @functools.cache
@@ -384,28 +370,34 @@ def threads() -> int:
     return int(numba.get_num_threads())
 
 
-# Two hazards of numba's threading layers, both met by running the serial kernel instead
-# (same results): workqueue (the fallback layer) aborts the process when two Python threads
-# launch parallel kernels at once (a sweep on a ThreadPoolExecutor), hence one launch at a
-# time; GNU OpenMP (the omp layer) aborts a fork()ed child of a process that has used it
-# (a sweep on a fork process pool), hence parallel launches only in the process that made
-# the first one.
+# A batch runs on at most one set of threads at a time per process: Python threads running
+# batches at once (a sweep on a ThreadPoolExecutor) run theirs serially rather than each
+# starting threads of its own on the same cores.
 _PARALLEL_LOCK = threading.Lock()
-_launch_pid: list[int] = []  # the process of the first parallel launch
+
+
+def _new_lock_in_child() -> None:
+    """A child forked while another thread held the lock gets a free one."""
+    global _PARALLEL_LOCK
+    _PARALLEL_LOCK = threading.Lock()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_new_lock_in_child)
 
 
 class KernelStepper:
-    """Advances a batch with the compiled kernel (members independently; on numba's threads
-    when the batch has two members or more and more than one thread is allowed)."""
+    """Advances a batch with the compiled kernel (members independently; on a few Python
+    threads when the batch has two members or more and more than one thread is allowed)."""
 
     def __init__(self, problem: Problem) -> None:
         from .filippov import top_solve
 
         ts = top_solve(problem)
         self.pb = problem
-        self.serial, self.parallel = compiled()
-        # a single run stays serial: no thread launch for one member
-        self.use_parallel = problem.B >= 2 and threads() > 1
+        self.run = compiled()
+        # a single run stays serial: no thread for one member
+        self.n_threads = min(problem.B, threads()) if problem.B >= 2 else 1
         self.cst = np.ascontiguousarray(
             np.vstack([ts.m_r1, ts.m_r3, ts.kcon, problem.om, problem.T0, problem.zinf.T,
                        np.full((2, problem.B), DIVERGENCE_BOUND)])  # fmt: skip
@@ -417,27 +409,33 @@ class KernelStepper:
         self.ev_n = np.zeros(problem.B, dtype=np.int64)
 
     def _kernel(self, work: int, *args) -> None:
-        if self.use_parallel and work >= PARALLEL_MIN_WORK and _PARALLEL_LOCK.acquire(
+        if self.n_threads > 1 and work >= PARALLEL_MIN_WORK and _PARALLEL_LOCK.acquire(
             blocking=False
         ):
             try:
-                if not _launch_pid:
-                    _launch_pid.append(os.getpid())
-                if _launch_pid[0] == os.getpid():
-                    self._launch(*args)
-                    return
+                self._launch(*args)
+                return
             finally:
                 _PARALLEL_LOCK.release()
-        self.serial(*args)
+        self.run(0, self.pb.B, *args)
 
     def _launch(self, *args) -> None:
-        import numba
+        """Every member advanced by :func:`_run_range` on ``n_threads`` threads (this one
+        among them), :data:`CHUNK` members at a time in the order of the batch."""
+        from concurrent.futures import ThreadPoolExecutor
 
-        before = numba.set_parallel_chunksize(CHUNK)  # numba's setting of this thread only
-        try:
-            self.parallel(*args)
-        finally:
-            numba.set_parallel_chunksize(before)
+        B, run = self.pb.B, self.run
+        starts = iter(range(0, B, CHUNK))  # next() on it is atomic (the GIL)
+
+        def work() -> None:
+            for i0 in starts:
+                run(i0, min(i0 + CHUNK, B), *args)
+
+        with ThreadPoolExecutor(self.n_threads - 1) as pool:
+            others = [pool.submit(work) for _ in range(self.n_threads - 1)]
+            work()
+            for f in others:
+                f.result()
 
     def _record_times(self, rec: Records, k0: int, k: int) -> None:
         """``Rt`` of the record steps in ``(k0, k]`` (written here, not by the threads)."""

@@ -12,8 +12,9 @@ friction of the paper's Eq. (2) at ``z1 = 0`` (see :mod:`._bit`).
 
 Two implementations of the same step: the pure-numpy one (vectorised over the batch, the
 reference) and a compiled one (numba, :mod:`._kernel`) that agrees with it to rounding.  The
-compiled one steps the members of a batch on numba's threads (``NUMBA_NUM_THREADS``, by
-default one per core; a single run stays on the calling thread), with the results of a
+compiled one steps the members of a batch on as many threads as numba's thread count
+(``NUMBA_NUM_THREADS``, by default one per core; Python threads running the compiled member
+step without the GIL; a single run stays on the calling thread), with the results of a
 serial run bit for bit.
 """
 
@@ -48,8 +49,8 @@ class Filippov(SchemeBase):
         Space cells (``>= 2``); the step is ``dt = dx / c = 1 / (c cells)``.
     backend
         ``"auto"`` (compiled kernel when numba imports, else numpy), ``"numba"`` or
-        ``"numpy"`` (the pure-numpy reference).  The kernel runs a batch on numba's threads
-        (``numba.set_num_threads`` or ``NUMBA_NUM_THREADS`` limit them).
+        ``"numpy"`` (the pure-numpy reference).  The kernel runs a batch on as many threads
+        as numba's count (``numba.set_num_threads`` or ``NUMBA_NUM_THREADS`` limit them).
     """
 
     cells: int = 80
