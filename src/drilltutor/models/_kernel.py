@@ -313,10 +313,13 @@ def _compiled_parts():
     _drop_stale_cache()
     mag = njit(friction.slip_magnitude)
     slope = njit(_rebind(_bit.slip_slope, slip_magnitude=mag))
-    herm = njit(_bit._hermite)
-    sign = njit(_bit._sign)
+    # the small helpers are typed inside their callers (no dispatcher, no module of their
+    # own to optimise, and no version per literal argument: _push's three event kinds)
+    inline = njit(inline="always")
+    herm = inline(_bit._hermite)
+    sign = inline(_bit._sign)
     root = njit(_rebind(_bit.hermite_root, _hermite=herm, _sign=sign))
-    push = njit(_bit._push)
+    push = inline(_bit._push)
     ev = njit(
         _rebind(
             _bit._event_step, slip_slope=slope, slip_magnitude=mag, hermite_root=root, _push=push
