@@ -336,7 +336,8 @@ def compiled():
     """The compiled Filippov driver :func:`_run_range` (numba imported and the functions set
     up on first call; compiled, or loaded from the cache, on its own first call)."""
     mag, slope, ev, energy, store = _compiled_parts()
-    member = njit(
+    # the member step typed inside the driver: one module optimised once, not twice
+    member = njit(inline="always")(
         _rebind(
             _run_member,
             _event_step=ev,
