@@ -48,7 +48,8 @@ CASES = {
     "first move, distributed_explorer": (_EXPLORER.format(name="distributed_explorer"), True),
     "first move, lumped_explorer": (_EXPLORER.format(name="lumped_explorer"), True),
     "Theorem 1 solve N=2": ("from drilltutor.theorem1 import stability\n"
-                            "stability(2, 1e-3, 10.0)", False),
+                            "from drilltutor.operating import Gains\n"
+                            "stability(2, Gains(1e-3, 10.0))", False),
 }
 
 
