@@ -12,6 +12,12 @@ triangle by columns with the off-diagonal entries times ``sqrt(2)``) is solved f
 (:data:`STATUS`), so :func:`drilltutor.lmi.decide` reads them unchanged; the caller
 re-checks every answer with numpy eigenvalues of matrices rebuilt from the returned
 variables, as with cvxpy.
+
+:class:`AffineFamily` is the same with several parameters entering both ``A`` and ``b``
+linearly, ``A(p) = A_0 + sum_i p_i A_i``, ``b(p) = b_0 + sum_i p_i b_i`` (Theorem 2: the
+decay multiplier, the state unit's ``1 / x`` and ``1 / x^2``, phase 2's lower bound on
+``eps``); its matrices share one sparsity pattern, so a solve forms ``A(p)`` by one small
+matrix-vector product on the stored entries.
 """
 
 from __future__ import annotations
@@ -25,7 +31,8 @@ from numpy.typing import NDArray
 
 from ._core import NONFINITE, SolveInfo
 
-__all__ = ["STATUS", "svec_index", "svec", "ConicFamily", "make_family", "solve_family"]
+__all__ = ["STATUS", "svec_index", "svec", "ConicFamily", "make_family", "solve_family",
+           "AffineFamily", "make_affine_family", "solve_affine"]
 
 #: Clarabel's status -> cvxpy's status string (as cvxpy's own Clarabel interface maps it).
 STATUS = {
@@ -145,16 +152,21 @@ def solve_family(fam: ConicFamily, p: float) -> tuple[SolveInfo, NDArray[np.floa
         for an "optimal" answer with a non-finite entry) and the primal solution (``None``
         when there is none or it is not finite).
     """
+    A = (fam.A0 + p * fam.A1).tocsc() if p else fam.A0
+    return _clarabel(fam.q, A, fam.b, fam.cones)
+
+
+def _clarabel(q, A, b, cones) -> tuple[SolveInfo, NDArray[np.float64] | None]:
+    """One Clarabel solve of ``min q^T x  s.t.  A x + s = b,  s in cones`` (see
+    :func:`solve_family` for what is returned)."""
     import clarabel
     import scipy.sparse as sp
 
-    A = (fam.A0 + p * fam.A1).tocsc() if p else fam.A0
     n = A.shape[1]
     settings = clarabel.DefaultSettings()
     settings.verbose = False
     try:
-        solver = clarabel.DefaultSolver(sp.csc_matrix((n, n)), fam.q, A, fam.b,
-                                        _cones(fam.cones), settings)
+        solver = clarabel.DefaultSolver(sp.csc_matrix((n, n)), q, A, b, _cones(cones), settings)
         sol = solver.solve()
     except Exception as exc:  # noqa: BLE001  (a solver failure is an inconclusive answer)
         return SolveInfo(f"solver_error: Clarabel: {exc}", math.nan), None
@@ -167,3 +179,101 @@ def solve_family(fam: ConicFamily, p: float) -> tuple[SolveInfo, NDArray[np.floa
     if not np.all(np.isfinite(x)):
         return SolveInfo(NONFINITE if status == "optimal" else status, t), None
     return SolveInfo(status, t), x
+
+
+@dataclass(frozen=True)
+class AffineFamily:
+    """``min q^T x  s.t.  A(p) x + s = b(p),  s in K`` for a parameter vector ``p``.
+
+    ``A(p) = A_0 + sum_i p_i A_i`` and ``b(p) = b_0 + sum_i p_i b_i``.
+
+    Attributes
+    ----------
+    q : numpy.ndarray
+        Objective.
+    data : numpy.ndarray
+        ``(1 + k, nnz)``: the entries of ``A_0, A_1, ..., A_k`` on the common pattern.
+    indices, indptr : numpy.ndarray
+        The CSC pattern (``shape`` rows and columns).
+    shape : tuple of int
+        ``(rows, columns)`` of ``A``.
+    b : numpy.ndarray
+        ``(1 + k, rows)``: ``b_0, b_1, ..., b_k``.
+    cones : tuple of (str, int)
+        As :class:`ConicFamily`.
+    """
+
+    q: NDArray[np.float64]
+    data: NDArray[np.float64]
+    indices: NDArray[np.int32]
+    indptr: NDArray[np.int32]
+    shape: tuple[int, int]
+    b: NDArray[np.float64]
+    cones: tuple[tuple[str, int], ...]
+
+    @property
+    def n_params(self) -> int:
+        """Number ``k`` of parameters."""
+        return self.data.shape[0] - 1
+
+    def A(self, p) -> Any:
+        """``A(p)`` as a CSC matrix."""
+        import scipy.sparse as sp
+
+        w = np.concatenate([[1.0], np.asarray(p, dtype=float)])
+        return sp.csc_matrix((w @ self.data, self.indices, self.indptr), shape=self.shape)
+
+    def rhs(self, p) -> NDArray[np.float64]:
+        """``b(p)``."""
+        return np.concatenate([[1.0], np.asarray(p, dtype=float)]) @ self.b
+
+
+def make_affine_family(q, As, bs, cones) -> AffineFamily:
+    """An :class:`AffineFamily` from dense matrices ``As = (A_0, ..., A_k)`` and right-hand
+    sides ``bs = (b_0, ..., b_k)`` (the pattern: every entry nonzero in one of them).
+
+    Parameters
+    ----------
+    q
+        Objective.
+    As, bs
+        Sequences of ``1 + k`` dense ``(rows, n)`` matrices and ``(rows,)`` vectors.
+    cones
+        As :class:`ConicFamily`.
+
+    Returns
+    -------
+    AffineFamily
+    """
+    import scipy.sparse as sp
+
+    stack = np.asarray(As, dtype=float)
+    bs = np.asarray(bs, dtype=float)
+    if stack.ndim != 3 or bs.shape != (stack.shape[0], stack.shape[1]):
+        raise ValueError("As must be (1 + k, rows, n) and bs (1 + k, rows)")
+    pattern = sp.csc_matrix(np.any(stack != 0.0, axis=0).astype(float))
+    pattern.sort_indices()
+    cols = np.repeat(np.arange(stack.shape[2]), np.diff(pattern.indptr))
+    data = stack[:, pattern.indices, cols]
+    return AffineFamily(q=np.asarray(q, dtype=float), data=np.ascontiguousarray(data),
+                        indices=pattern.indices.copy(), indptr=pattern.indptr.copy(),
+                        shape=(stack.shape[1], stack.shape[2]), b=bs,
+                        cones=tuple((str(k), int(n)) for k, n in cones))
+
+
+def solve_affine(fam: AffineFamily, p) -> tuple[SolveInfo, NDArray[np.float64] | None]:
+    """Solve the family at the parameter vector ``p`` (Clarabel's default settings).
+
+    Parameters
+    ----------
+    fam
+        The conic data.
+    p
+        The ``k`` parameters.
+
+    Returns
+    -------
+    (SolveInfo, x)
+        As :func:`solve_family`.
+    """
+    return _clarabel(fam.q, fam.A(p), fam.rhs(p), fam.cones)

@@ -19,7 +19,7 @@ from ..lmi import check_size, lmi_estimate, order
 from ..operating import OperatingPoint, as_point
 from ..parallel import map_jobs
 from ..parameters import NormalizedParameters, delay_robust, mu_max
-from ._lmi import _bound_from_eps, _Evaluator
+from ._lmi import BACKENDS, _bound_from_eps, _Evaluator
 from ._matrices import build_practical
 from ._options import PAPER, BoundOptions
 from ._regions import sector_regions
@@ -280,7 +280,7 @@ def _certifies(opts: BoundOptions) -> str:
 def practical_bound(N: int = 5, point: OperatingPoint | None = None, *,
                     options: BoundOptions = PAPER,
                     params: NormalizedParameters | None = None,
-                    limits: Limits | None = None) -> PracticalBound:
+                    limits: Limits | None = None, backend: str = "clarabel") -> PracticalBound:
     """``X_bound`` of Theorem 2 by the paper's five-step procedure or a better search.
 
     Parameters
@@ -296,6 +296,9 @@ def practical_bound(N: int = 5, point: OperatingPoint | None = None, *,
         Normalised parameters (``None``: the paper's).
     limits
         Resource limits; the LMI is refused beyond them.
+    backend
+        ``"clarabel"`` (the LMI's conic data built once, Clarabel called directly) or
+        ``"cvxpy"`` (the reference path); every answer is re-checked with numpy either way.
 
     Returns
     -------
@@ -317,7 +320,7 @@ def practical_bound(N: int = 5, point: OperatingPoint | None = None, *,
     if n_reg > 1:
         check_size(f"Theorem 2 LMI (N = {N}, {n_reg} regions)", pm.n_bar, n_reg, limits)
     tau_max = 2.0 * mu_max(pt, params=pm.m.params)
-    ev = _Evaluator(pm, opts)
+    ev = _Evaluator(pm, opts, backend=validate.choice("backend", backend, BACKENDS))
     if opts.tau0 is not None:
         best = ev(opts.tau0)
         trace = [(opts.tau0, best["X"])]

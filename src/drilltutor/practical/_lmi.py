@@ -186,19 +186,39 @@ def verify_certificate(pm: PracticalMatrices, cert: PracticalVariables, *, form:
     return out
 
 
+#: The solvers of Theorem 2: ``"clarabel"`` (conic data built once, Clarabel called
+#: directly: :mod:`._direct`) and ``"cvxpy"`` (the compiled cvxpy problem: the reference).
+BACKENDS: tuple[str, ...] = ("clarabel", "cvxpy")
+
+
 class _PracticalLMI:
-    """One compiled cvxpy problem per ``(pm, options)``; ``tau0`` and the state unit
-    ``x_unit`` are parameters, so it is re-solved for many of both without recompiling.
+    """The LMI of one ``(pm, options)``, re-solved for many ``tau0`` and state units
+    ``x_unit`` without rebuilding: by default its conic data solved by Clarabel directly
+    (:class:`drilltutor.practical._direct.PracticalFamily`, the parameters entering
+    linearly); ``backend="cvxpy"``: one compiled cvxpy problem with ``tau0`` and
+    ``1 / x_unit`` as parameters (the reference path).
 
     Posed with ``V_max = x_unit^2`` and the torque and constant entries of ``xi_bar``
     divided by ``x_unit`` (see the module docstring); each multiplier is measured in the
-    unit ``x_unit^degree`` of its form (:func:`_degree`).
+    unit ``x_unit^degree`` of its form (:func:`_degree`).  Both backends return the
+    variables unpacked the same way; the caller re-checks them with numpy.
     """
 
-    def __init__(self, pm: PracticalMatrices, opts: BoundOptions) -> None:
-        import cvxpy as cp
+    def __init__(self, pm: PracticalMatrices, opts: BoundOptions,
+                 backend: str = "clarabel") -> None:
+        from .. import validate
 
         self.pm, self.opts = pm, opts
+        self.backend = validate.choice("backend", backend, BACKENDS)
+        self.last_eps = math.nan
+        if self.backend == "clarabel":
+            from ._direct import PracticalFamily
+
+            self.direct = PracticalFamily(pm, opts)
+            self.regions, self.degrees = self.direct.regions, self.direct.degrees
+            return
+        import cvxpy as cp
+
         nZ = pm.m.n_Z
         self.regions = sector_regions(pm, opts.sectors, opts.breakpoints)
         forms = [C for r in self.regions for C in r.forms]
@@ -284,6 +304,8 @@ class _PracticalLMI:
         """Solve at ``tau0`` in the state unit ``x_unit``; the variables come back in the
         original units with the options' ``V_max``.  ``eps_lo`` given: phase 2 (maximise
         the common margin with the solve's ``eps >= eps_lo``, in the solve's units)."""
+        if self.backend == "clarabel":
+            return self._solve_direct(tau0, x_unit, eps_lo)
         self.tau0.value = float(tau0)
         self.ix.value, self.ix2.value = 1.0 / x_unit, 1.0 / x_unit**2
         if eps_lo is None:
@@ -314,6 +336,18 @@ class _PracticalLMI:
         self.last_eps = float(self.eps.value) if self.eps.value is not None else math.nan
         return status, cert
 
+    def _solve_direct(self, tau0: float, x_unit: float,
+                      eps_lo: float | None) -> tuple[str, PracticalVariables | None]:
+        """:meth:`solve` by Clarabel directly (the same statuses and unpacking)."""
+        info, x = self.direct.solve(tau0, x_unit, eps_lo)
+        status = info.status
+        if x is None:
+            return status, None
+        if eps_lo is not None and status == "optimal" and not float(x[self.direct.n1]) > 0:
+            status = "optimal_no_margin"  # phase 2 found no interior point: inconclusive
+        self.last_eps = float(x[self.direct.i_eps])
+        return status, self.direct.unpack(x, tau0, x_unit)
+
 
 def _bound_from_eps(v_max: float, eps: float) -> float:
     return math.sqrt(v_max / eps) if eps > 0 and math.isfinite(eps) else math.inf
@@ -323,9 +357,10 @@ class _Evaluator:
     """Solves Theorem 2 at given ``tau0`` values, keeping the state unit matched to the
     bound (and trying other units when the solver fails in the current one)."""
 
-    def __init__(self, pm: PracticalMatrices, opts: BoundOptions, x_unit: float = 400.0):
+    def __init__(self, pm: PracticalMatrices, opts: BoundOptions, x_unit: float = 400.0,
+                 backend: str = "clarabel"):
         self.pm, self.opts = pm, opts
-        self.lmi = _PracticalLMI(pm, opts)
+        self.lmi = _PracticalLMI(pm, opts, backend)
         self.x_unit = float(x_unit)
         self.anchored = False  # a search answer has fixed the state unit
         self.solves = 0
@@ -339,6 +374,7 @@ class _Evaluator:
         answers only; ``follow=False``: an accurate answer is kept in the unit it came
         in (the search's anchor)."""
         res = self._once(tau0, self.x_unit)
+        seen = {res["x_unit"]: res}  # the same data give the same answer: not solved twice
         # a search trial tries other units only until one answer has fixed the unit
         tries = [] if search and self.anchored else [self.x_unit * f for f in _LADDER]
         good = ("optimal",) if search else ("optimal", "optimal_inaccurate")
@@ -353,7 +389,8 @@ class _Evaluator:
                 break
             else:
                 nxt = tries.pop(0)  # no usable solution in this unit: try another one
-            new = self._once(tau0, nxt)
+            new = seen[nxt] if nxt in seen else self._once(tau0, nxt)
+            seen[nxt] = new
             if new["verdict"] == "feasible" or res["verdict"] != "feasible":
                 res = new
         if res["verdict"] == "feasible" or (search and res["status"] == "optimal"
@@ -401,8 +438,8 @@ class _Evaluator:
                 "cert": cert, "tau0": tau0, "x_unit": x_unit, "eps_solve": self.lmi.last_eps}
 
 
-def solve_practical(pm: PracticalMatrices, tau0: float,
-                    options: BoundOptions | None = None) -> tuple[dict[str, Any], Any]:
+def solve_practical(pm: PracticalMatrices, tau0: float, options: BoundOptions | None = None,
+                    *, backend: str = "clarabel") -> tuple[dict[str, Any], Any]:
     """Step 4 of the paper's procedure at a fixed ``tau0``: maximise eps, then verify.
 
     Parameters
@@ -413,6 +450,8 @@ def solve_practical(pm: PracticalMatrices, tau0: float,
         The decay rate of the S-procedure, ``> 0``.
     options
         :class:`BoundOptions` (``None``: :data:`drilltutor.practical.PAPER`).
+    backend
+        ``"clarabel"`` (Clarabel on conic data built once) or ``"cvxpy"`` (the reference).
 
     Returns
     -------
@@ -426,5 +465,5 @@ def solve_practical(pm: PracticalMatrices, tau0: float,
 
     opts = PAPER if options is None else options
     tau0 = validate.positive("tau0", tau0)
-    info = _Evaluator(pm, opts)(tau0)
+    info = _Evaluator(pm, opts, backend=backend)(tau0)
     return info, info.pop("cert")
