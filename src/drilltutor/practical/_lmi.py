@@ -15,13 +15,15 @@ entries of ``xi_bar`` divided by ``x_unit`` -- a congruence ``diag(I, 1/x_unit, 
 which keeps the inertia, hence the feasible set -- and every multiplier is measured in the
 unit ``x_unit^k`` of its form (``k`` = 0, 1, 2 for a form touching the state block, only
 the cross block, only the ``(T, 1)`` block).  Then ``-tau0 V_max`` becomes ``-tau0`` and
-the problem stays affine in ``tau0`` and ``1 / x_unit`` (cvxpy parameters: no recompiling
-when either changes); the margins are relative to that scale.  ``x_unit`` follows the
+the problem stays affine in ``tau0``, ``1 / x_unit`` and ``1 / x_unit^2``: its conic data
+are built once and those parameters enter them linearly (:mod:`._direct`, solved by
+Clarabel directly; with ``backend="cvxpy"`` they are cvxpy parameters of one compiled
+problem, the reference path); the margins are relative to that scale.  ``x_unit`` follows the
 solution (re-solve when the bound is more than a factor :data:`_RESCALE` away), and other
 units are tried when the solver fails in the current one.  The certificate is returned in
 the original units with the options' ``V_max`` (homogeneity), and the numpy re-check
 rebuilds every matrix from :func:`build_practical` and :func:`base_matrix` (a code path
-independent of the cvxpy assembly).
+independent of either assembly).
 """
 
 from __future__ import annotations
