@@ -206,10 +206,18 @@ def test_nan_answer_of_theorem1_cvxpy_backend_is_inconclusive(nan_solver):
     assert c.verdict == "inconclusive" and c.status == "optimal_nonfinite"
 
 
-def test_nan_answer_of_theorem2_is_inconclusive(nan_solver):
+def test_nan_answer_of_theorem2_is_inconclusive(nan_clarabel):
     from drilltutor.practical import STICK_VALID, practical_bound
 
     b = practical_bound(2, PT5, options=STICK_VALID.replace(tau0=0.01))
+    assert b.verdict == "inconclusive" and not np.isfinite(b.x_bound_H)
+    assert b.status == "optimal_nonfinite"
+
+
+def test_nan_answer_of_theorem2_cvxpy_backend_is_inconclusive(nan_solver):
+    from drilltutor.practical import STICK_VALID, practical_bound
+
+    b = practical_bound(2, PT5, options=STICK_VALID.replace(tau0=0.01), backend="cvxpy")
     assert b.verdict == "inconclusive" and not np.isfinite(b.x_bound_H)
 
 
