@@ -65,9 +65,9 @@ def test_physical_kp_is_kp_times_GJ():
 def test_lumped_critical_speed_is_a_sign_change():
     from drilltutor.lumped import physical_gains, stability_margin
 
-    Kp, Ki = physical_gains(1e-3, 10.0)
+    Kp, Ki = physical_gains(Gains(1e-3, 10.0))
     w = np.linspace(3.0, 6.0, 3001)
-    m = np.array([stability_margin(Kp, Ki, x) for x in w])
+    m = np.array([stability_margin((Kp, Ki), x) for x in w])
     k = np.flatnonzero(np.diff(np.sign(m)) != 0)
     assert k.size == 1
     right = 0.5 * (w[k[0]] + w[k[0] + 1])

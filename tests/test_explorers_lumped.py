@@ -36,7 +36,7 @@ def test_quiet_state_and_unstable_linearisation(ex):
     quiet = ex.respond(omega0=20.0).frame["summary"]
     assert "no stick phase" in quiet and "linearly stable" in quiet
     low = ex.respond(omega0=2.0).frame["summary"]  # below the critical set point
-    assert stability_margin(*physical_gains(1e-3, 10.0), 2.0) > 0
+    assert stability_margin(physical_gains(), 2.0) > 0
     assert "linearly unstable" in low and "stick-slip" in low
 
 

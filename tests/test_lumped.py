@@ -18,14 +18,14 @@ from drilltutor.lumped import (
     simulate_lumped,
     stability_margin,
 )
-from drilltutor.operating import OperatingPoint
+from drilltutor.operating import Gains, OperatingPoint
 from drilltutor.parameters import FrictionParameters, LumpedParameters, normalize
 
 LP = LumpedParameters()
 
 
 def test_transfer_function_equals_state_space():
-    A, B, C, _ = open_loop_matrices(LP)
+    A, B, C, _ = open_loop_matrices(lp=LP)
     for s in (0.3j, 1.8j, 5.0 + 1j, 20j):
         ss = (C @ np.linalg.solve(s * np.eye(4) - A, B))[0, 0]
         assert H_LPM(s) == pytest.approx(ss, rel=1e-10)
@@ -47,11 +47,11 @@ def test_lpm2_two_dominant_poles_and_matched_speed_gain():
 
 def test_gain_mapping():
     p = normalize()
-    Kp, Ki = physical_gains(1e-3, 10.0, p)
+    Kp, Ki = physical_gains(Gains(1e-3, 10.0), params=p)
     assert Kp * p.u_scale == pytest.approx(1e-3)
     assert Ki * p.u_scale == pytest.approx(10.0)
     with pytest.raises(ValueError, match="kp"):
-        physical_gains(-1.0, 1.0)
+        physical_gains(Gains(-1.0, 1.0))
 
 
 def test_closed_loop_matrix_is_the_jacobian():
@@ -63,7 +63,7 @@ def test_closed_loop_matrix_is_the_jacobian():
     def f(x):
         th, wr, wb, z2 = x
         u1 = -Kp * (wr - om) - Ki * z2
-        T = fp.c_b * wb + float(T_nl(wb, fp))
+        T = fp.c_b * wb + float(T_nl(wb, friction=fp))
         return np.array(
             [
                 wr - wb,
@@ -79,25 +79,25 @@ def test_closed_loop_matrix_is_the_jacobian():
         e = np.zeros(4)
         e[j] = 1e-6
         J[:, j] = (f(x0 + e) - f(x0 - e)) / 2e-6
-    assert np.allclose(J, closed_loop_matrix(Kp, Ki, om), rtol=1e-6, atol=1e-8)
+    assert np.allclose(J, closed_loop_matrix((Kp, Ki), om), rtol=1e-6, atol=1e-8)
 
 
 def test_mapped_gains_stable_linearisation_at_5_and_20():
     Kp, Ki = physical_gains()
-    assert stability_margin(Kp, Ki, 5.0) < 0
-    assert stability_margin(Kp, Ki, 20.0) < 0
-    assert stability_margin(Kp, Ki, 2.0) > 0  # velocity weakening wins at low speed
+    assert stability_margin((Kp, Ki), 5.0) < 0
+    assert stability_margin((Kp, Ki), 20.0) < 0
+    assert stability_margin((Kp, Ki), 2.0) > 0  # velocity weakening wins at low speed
 
 
 def test_linear_run_matches_matrix_exponential():
     Kp, Ki = physical_gains()
     om = 5.0
     fp = FrictionParameters()
-    T0 = float(T_nl(om, fp))
+    T0 = float(T_nl(om, friction=fp))
     r = simulate_lumped(
-        OperatingPoint(om), gains=(Kp, Ki), t_end=20.0, linear=True, rtol=1e-10, n_out=201
+        OperatingPoint(om), physical=(Kp, Ki), t_end=20.0, linear=True, rtol=1e-10, n_out=201
     )
-    A = closed_loop_matrix(Kp, Ki, om, linear_torque=True)
+    A = closed_loop_matrix((Kp, Ki), om, linear_torque=True)
     # affine part: x' = A x + b
     b = np.array([0.0, Kp * om / LP.I_r, -T0 / LP.I_b, -om])
     Aug = np.zeros((5, 5))
@@ -124,7 +124,7 @@ def test_stick_phase_from_rest():
     "kw, word",
     [
         (dict(t_end=0.0), "t_end"),
-        (dict(gains=(-1.0, 1.0)), "Kp"),
+        (dict(physical=(-1.0, 1.0)), "Kp"),
         (dict(x0=[0, 0, 0]), "x0"),
         (dict(point=np.nan), "omega0"),
     ],

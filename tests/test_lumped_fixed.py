@@ -68,10 +68,10 @@ def test_fixed_linear_run_matches_matrix_exponential():
     Kp, Ki = physical_gains()
     om = 5.0
     lp = LumpedParameters()
-    T0 = float(T_nl(om, FrictionParameters()))
-    r = simulate_lumped_fixed(OperatingPoint(om), gains=(Kp, Ki), t_end=20.0, linear=True,
+    T0 = float(T_nl(om, friction=FrictionParameters()))
+    r = simulate_lumped_fixed(OperatingPoint(om), physical=(Kp, Ki), t_end=20.0, linear=True,
                               n_out=201)
-    A = closed_loop_matrix(Kp, Ki, om, linear_torque=True)
+    A = closed_loop_matrix((Kp, Ki), om, linear_torque=True)
     b = np.array([0.0, Kp * om / lp.I_r, -T0 / lp.I_b, -om])
     aug = np.zeros((5, 5))
     aug[:4, :4], aug[:4, 4] = A, b
@@ -84,14 +84,14 @@ def test_fixed_linear_run_matches_matrix_exponential():
 def test_fixed_reverse_start_and_divergence():
     r = simulate_lumped_fixed(OperatingPoint(5.0), x0=[0, 0, -3.0, 0], t_end=10.0, n_out=101)
     assert r.z1[0] == -3.0 and r.stick_intervals[0, 0] > 0  # slips backwards, then sticks
-    bad = simulate_lumped_fixed(OperatingPoint(5.0), gains=(0.0, -1e7), t_end=60.0, n_out=601)
+    bad = simulate_lumped_fixed(OperatingPoint(5.0), physical=(0.0, -1e7), t_end=60.0, n_out=601)
     assert bad.diverged and np.isnan(bad.z1[-1]) and np.isfinite(bad.z1[0])
     assert not bad.stuck[np.isnan(bad.z1)].any()
 
 
 @pytest.mark.parametrize("kw, word", [(dict(dt=0.0), "dt"), (dict(dt=1.0), "dt"),
                                       (dict(t_end=-1.0), "t_end"), (dict(n_out=2), "n_out"),
-                                      (dict(gains=(-1.0, 1.0)), "Kp")])
+                                      (dict(physical=(-1.0, 1.0)), "Kp")])
 def test_fixed_bad_input(kw, word):
     with pytest.raises(ParameterError, match=word):
         simulate_lumped_fixed(**{"t_end": 1.0, **kw})

@@ -146,7 +146,7 @@ def test_printed_xi_is_rigorous_plus_tau0_S_N(pm3):
 
 def test_sector_forms_evaluate_the_lemma(pm3):
     theta = 3.7
-    T = float(T_nl(theta, pm3.m.params.friction))
+    T = float(T_nl(theta, friction=pm3.m.params.friction))
     xb = np.zeros(pm3.n_bar)
     xb[0] = theta - OMEGA0
     xb[-2] = T / pm3.torque_unit
@@ -196,7 +196,7 @@ def _sector_samples(pm, n, stick_fraction=0.3):
             T = RNG.uniform(-1, 1) * fr.T_sb * fr.mu_sb
         else:
             theta = RNG.uniform(-30, 30)
-            T = float(T_nl(theta, fr))
+            T = float(T_nl(theta, friction=fr))
         xb[0] = theta - pm.omega0
         xb[-2] = T / pm.torque_unit
         xb[-1] = 1.0
@@ -359,7 +359,7 @@ def test_stick_gap_and_sector_check_on_a_synthetic_result(pm3, cert_rigorous):
     fr = pm3.m.params.friction
     t = np.linspace(0.0, 4.0, 401)
     z1 = np.where(t < 2.0, 0.0, 6.0)  # stuck, then slipping
-    torque = np.where(t < 2.0, 0.1 * fr.T_sb * fr.mu_sb, T_nl(6.0, fr))
+    torque = np.where(t < 2.0, 0.1 * fr.T_sb * fr.mu_sb, T_nl(6.0, friction=fr))
     res = SimpleNamespace(t=t, z1=z1, friction=torque, stuck=t < 2.0, omega0=OMEGA0,
                           params=pm3.m.params)
     chk = sector_check(res)
@@ -392,7 +392,7 @@ def _state_in_region(pm, name):
         theta = sign * RNG.uniform(a, b)
         if theta == 0.0:
             theta = sign * 1e-9
-        T = float(T_nl(theta, fr))
+        T = float(T_nl(theta, friction=fr))
     xb[0] = theta - pm.omega0
     xb[-2] = T / pm.torque_unit
     return xb

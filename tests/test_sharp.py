@@ -108,7 +108,8 @@ def test_potential_and_its_affine_bounds(pm):
 
     fr = pm.m.params.friction
     for z in (-7.0, -5.0, -2.0, 0.0, 3.0, 11.0):
-        ref = quad(lambda s: float(T_nl(s + pm.omega0, fr)) - pm.T0, 0.0, z, points=[-5.0])[0]
+        ref = quad(lambda s: float(T_nl(s + pm.omega0, friction=fr)) - pm.T0, 0.0, z,
+                   points=[-5.0])[0]
         assert float(potential(pm, z)) == pytest.approx(ref, rel=1e-7, abs=1e-6)
     z = np.linspace(-30.0, 40.0, 2001)
     phi = potential(pm, z)

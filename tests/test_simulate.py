@@ -79,7 +79,7 @@ def mol_solve(p, omega0, kp, ki, phi0, phi1, z0, t_end, nodes, t_eval, linear=Fa
     c, gam, a1, a2, cb, g = p.c, p.gamma_t, p.alpha1, p.alpha2, p.c_b, p.g
     fp = p.friction
     bound = fp.T_sb * fp.mu_sb
-    T0 = float(T_nl(omega0, fp))
+    T0 = float(T_nl(omega0, friction=fp))
 
     def F_of(z1, mode):
         if linear:
@@ -180,7 +180,7 @@ def delay_solve(p, omega0, kp, ki, chi1_0, chi2_0, z0, t_end, linear):
     tau = 1.0 / c
     cG = c * (p.g + kp)
     fp = p.friction
-    T0 = float(T_nl(omega0, fp))
+    T0 = float(T_nl(omega0, friction=fp))
     sols = []
 
     def z_at(t):
@@ -201,7 +201,7 @@ def delay_solve(p, omega0, kp, ki, chi1_0, chi2_0, z0, t_end, linear):
         return 2 * z_at(t - tau)[0] - w(t - tau)
 
     def rhs(t, z):
-        F = T0 if linear else float(T_nl(z[0], fp))
+        F = T0 if linear else float(T_nl(z[0], friction=fp))
         z1dot = p.alpha1 / c * (w(t) - z[0]) - p.alpha2 * (p.c_b * z[0] + F)
         vt = v(t)
         return [z1dot, 0.5 * (vt + top(vt, z[1])) - omega0]
@@ -274,7 +274,7 @@ def test_ki_zero_allowed_from_rest_without_energy():
 def test_equilibrium_meets_the_pde_and_boundary_conditions():
     om, kp, ki = 5.0, 1e-3, 10.0
     eq = equilibrium(_point(om, kp, ki), params=P)
-    T0 = float(T_nl(om, P.friction))
+    T0 = float(T_nl(om, friction=P.friction))
     # phi_xx = gamma_t phi_t / c^2 (interior), top BC, bottom z1' = 0
     x = np.linspace(0, 1, 5)
     assert np.allclose(np.gradient(eq.phi_x(x), x), P.gamma_t * om / P.c**2)
@@ -530,12 +530,13 @@ def test_lemma_chi_k_along_trajectory():
 def test_recorded_friction_is_the_set_valued_selection():
     r = simulate(P, omega0=5.0, ic="perturbed", t_end=30.0, cells=80)
     assert r.stick_intervals.shape[0] >= 3
-    bound = static_bound(P.friction)
+    bound = static_bound(friction=P.friction)
     st = r.stuck
     assert np.all(np.abs(r.friction[st]) <= bound * (1 + 1e-12))
     assert np.all(r.z1[st] == 0.0)
     slip = ~st
-    assert np.allclose(r.friction[slip], T_nl(r.z1[slip], P.friction), rtol=1e-12, atol=1e-9)
+    assert np.allclose(r.friction[slip], T_nl(r.z1[slip], friction=P.friction), rtol=1e-12,
+                       atol=1e-9)
     # while stuck the selection balances the driving torque (alpha1 / (c alpha2)) chi2(1)
     assert np.any(np.abs(r.friction[st]) < 0.99 * bound)
 
@@ -638,7 +639,7 @@ def test_axial_cascade_steady_speed_and_order():
 
     r = simulate(P, omega0=10.0, ic="equilibrium", t_end=60.0, cells=20, linear=True)
     a = simulate_axial(r, cells=40)
-    T = P.c_b * 10.0 + float(T_nl(10.0, P.friction))
+    T = P.c_b * 10.0 + float(T_nl(10.0, friction=P.friction))
     v = axial_steady_speed(P, T)
     assert a.v_inf == pytest.approx(v)
     assert abs(a.y1[-1] - v) < 1e-6 * abs(v)  # settles to the steady axial speed

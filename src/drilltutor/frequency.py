@@ -235,7 +235,7 @@ def bode_models(
     return {
         "DPM": bode(lambda s: H_DPM(s, params=p), w, "H_DPM"),
         "LPM": bode(lambda s: H_LPM(s, lp=lp), w, "H_LPM"),
-        "LPM2": bode(lambda s: H_LPM2(s, lp), w, "H_LPM2"),
+        "LPM2": bode(lambda s: H_LPM2(s, lp=lp), w, "H_LPM2"),
     }
 
 

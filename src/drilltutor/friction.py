@@ -112,7 +112,7 @@ class FrictionLaw:
         numpy.ndarray
             ``c_b theta``.
         """
-        return T_l(theta, self.params)
+        return T_l(theta, friction=self.params)
 
     def T_nl(self, theta: ArrayLike) -> NDArray[np.float64]:
         """Nonlinear part with ``sign(0) = 0`` (the paper's footnote scheme).
@@ -127,7 +127,7 @@ class FrictionLaw:
         numpy.ndarray
             ``T_nl(theta)``.
         """
-        return T_nl(theta, self.params)
+        return T_nl(theta, friction=self.params)
 
     def T(self, theta: ArrayLike) -> NDArray[np.float64]:
         """Full torque ``T_l + T_nl`` of the paper's Eq. (2).
@@ -142,7 +142,7 @@ class FrictionLaw:
         numpy.ndarray
             ``T(theta)``.
         """
-        return T(theta, self.params)
+        return T(theta, friction=self.params)
 
     def T0(self, omega0: float) -> float:
         """Equilibrium torque ``T_0 = T_nl(Omega_0)`` of the linearised torque.
@@ -157,7 +157,7 @@ class FrictionLaw:
         float
             ``T_nl(Omega_0)``.
         """
-        return T0(omega0, self.params)
+        return T0(omega0, friction=self.params)
 
     def dT_nl(self, theta: ArrayLike) -> NDArray[np.float64]:
         """Slope of ``T_nl`` for ``theta != 0``: ``-T_sb dmu gamma_b exp(-gamma_b |theta|)``.
@@ -243,7 +243,7 @@ class FrictionLaw:
     @property
     def static_bound(self) -> float:
         """Largest torque the rock holds while stuck: ``T_sb mu_sb``."""
-        return static_bound(self.params)
+        return static_bound(friction=self.params)
 
     def stick_torque(self, driving: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
         """Set-valued friction at ``theta = 0`` (see :func:`stick_torque`).
@@ -258,7 +258,7 @@ class FrictionLaw:
         tuple
             ``(torque, stuck)`` as :func:`stick_torque`.
         """
-        return stick_torque(driving, self.params)
+        return stick_torque(driving, friction=self.params)
 
 
 def _fp(friction: FrictionParameters | None) -> FrictionParameters:
@@ -273,7 +273,9 @@ def _array(theta: ArrayLike, name: str = "theta") -> NDArray[np.float64]:
     return validate.real_array(name, theta)
 
 
-def T_l(theta: ArrayLike, friction: FrictionParameters | None = None) -> NDArray[np.float64]:
+def T_l(
+    theta: ArrayLike, *, friction: FrictionParameters | None = None
+) -> NDArray[np.float64]:
     """Linear (viscous) part ``c_b theta`` of the paper's Eq. (2).
 
     Parameters
@@ -292,7 +294,9 @@ def T_l(theta: ArrayLike, friction: FrictionParameters | None = None) -> NDArray
     return fp.c_b * _array(theta)
 
 
-def T_nl(theta: ArrayLike, friction: FrictionParameters | None = None) -> NDArray[np.float64]:
+def T_nl(
+    theta: ArrayLike, *, friction: FrictionParameters | None = None
+) -> NDArray[np.float64]:
     """Nonlinear part of the paper's Eq. (2), with ``sign(0) = 0``.
 
     Parameters
@@ -315,7 +319,9 @@ def T_nl(theta: ArrayLike, friction: FrictionParameters | None = None) -> NDArra
     return np.clip(mag, fp.T_min, fp.T_max) * np.sign(th)
 
 
-def T(theta: ArrayLike, friction: FrictionParameters | None = None) -> NDArray[np.float64]:
+def T(
+    theta: ArrayLike, *, friction: FrictionParameters | None = None
+) -> NDArray[np.float64]:
     """Full friction torque ``T = T_l + T_nl`` of the paper's Eq. (2) (``sign(0) = 0``).
 
     Parameters
@@ -330,10 +336,10 @@ def T(theta: ArrayLike, friction: FrictionParameters | None = None) -> NDArray[n
     numpy.ndarray
         The torque.
     """
-    return T_l(theta, friction) + T_nl(theta, friction)
+    return T_l(theta, friction=friction) + T_nl(theta, friction=friction)
 
 
-def T0(omega0: float, friction: FrictionParameters | None = None) -> float:
+def T0(omega0: float, *, friction: FrictionParameters | None = None) -> float:
     """Equilibrium torque ``T_0 = T_nl(Omega_0)`` of the paper's linearised torque.
 
     Parameters
@@ -349,10 +355,10 @@ def T0(omega0: float, friction: FrictionParameters | None = None) -> float:
         ``T_nl(Omega_0)``.
     """
     omega0 = validate.finite("omega0", omega0)
-    return float(T_nl(omega0, friction))
+    return float(T_nl(omega0, friction=friction))
 
 
-def T_min(friction: FrictionParameters | None = None) -> float:
+def T_min(*, friction: FrictionParameters | None = None) -> float:
     """The weakest slip torque, ``inf |T_nl(theta)|`` over ``theta != 0`` (the paper's Lemma 3).
 
     Parameters
@@ -369,7 +375,7 @@ def T_min(friction: FrictionParameters | None = None) -> float:
     return _fp(friction).T_min
 
 
-def T_max(friction: FrictionParameters | None = None) -> float:
+def T_max(*, friction: FrictionParameters | None = None) -> float:
     """The strongest slip torque, ``sup |T_nl(theta)|`` (the paper's Lemma 3).
 
     Parameters
@@ -387,7 +393,7 @@ def T_max(friction: FrictionParameters | None = None) -> float:
     return law.T_max
 
 
-def static_bound(friction: FrictionParameters | None = None) -> float:
+def static_bound(*, friction: FrictionParameters | None = None) -> float:
     """Largest torque the rock can hold while stuck.
 
     Parameters
@@ -405,7 +411,7 @@ def static_bound(friction: FrictionParameters | None = None) -> float:
 
 
 def stick_torque(
-    driving: ArrayLike, friction: FrictionParameters | None = None
+    driving: ArrayLike, *, friction: FrictionParameters | None = None
 ) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
     """Set-valued friction at ``theta = 0``.
 
@@ -423,7 +429,7 @@ def stick_torque(
         ``torque`` is ``driving`` where ``|driving| <= T_sb mu_sb`` (the bit stays stuck,
         ``stuck`` is True) and ``T_sb mu_sb sign(driving)`` elsewhere (break-away).
     """
-    bound = static_bound(friction)
+    bound = static_bound(friction=friction)
     d = _array(driving, "driving")
     stuck = np.abs(d) <= bound
     torque = np.where(stuck, d, bound * np.sign(d))
@@ -434,7 +440,7 @@ def _sector_args(z1_tilde: ArrayLike, omega0: float, tnl: ArrayLike | None, fric
     """``(theta, torque, friction law)`` shared by the three residuals of Lemma 3."""
     fp = _fp(friction)
     theta = _array(z1_tilde, "z1_tilde") + validate.finite("omega0", omega0)
-    value = T_nl(theta, fp) if tnl is None else _array(tnl, "tnl")
+    value = T_nl(theta, friction=fp) if tnl is None else _array(tnl, "tnl")
     return theta, value, fp
 
 
@@ -445,8 +451,8 @@ def _bound(name: str, override: float | None, default: float) -> float:
 def sector_upper(
     z1_tilde: ArrayLike,
     omega0: float,
-    friction: FrictionParameters | None = None,
     *,
+    friction: FrictionParameters | None = None,
     tnl: ArrayLike | None = None,
     t_max: float | None = None,
 ) -> NDArray[np.float64]:
@@ -475,7 +481,7 @@ def sector_upper(
 
 
 def sector_lower(
-    z1_tilde: ArrayLike, omega0: float, friction: FrictionParameters | None = None, *,
+    z1_tilde: ArrayLike, omega0: float, *, friction: FrictionParameters | None = None,
     tnl: ArrayLike | None = None, t_min: float | None = None,
 ) -> NDArray[np.float64]:
     """Second condition of the paper's Eq. (26) (Lemma 3) as a residual.
@@ -497,7 +503,7 @@ def sector_lower(
 
 
 def sector_sign(
-    z1_tilde: ArrayLike, omega0: float, friction: FrictionParameters | None = None, *,
+    z1_tilde: ArrayLike, omega0: float, *, friction: FrictionParameters | None = None,
     tnl: ArrayLike | None = None,
 ) -> NDArray[np.float64]:
     """Third condition of the paper's Eq. (26) (Lemma 3) as a residual.
@@ -517,7 +523,7 @@ def sector_sign(
 
 
 def sector_conditions(
-    z1_tilde: ArrayLike, omega0: float, friction: FrictionParameters | None = None, *,
+    z1_tilde: ArrayLike, omega0: float, *, friction: FrictionParameters | None = None,
     tnl: ArrayLike | None = None, t_min: float | None = None,
     t_max: float | None = None,
 ) -> dict[str, NDArray[np.bool_]]:
@@ -536,7 +542,7 @@ def sector_conditions(
         Boolean masks ``{"upper", "lower", "sign"}``.
     """
     return {
-        "upper": sector_upper(z1_tilde, omega0, friction, tnl=tnl, t_max=t_max) <= 0,
-        "lower": sector_lower(z1_tilde, omega0, friction, tnl=tnl, t_min=t_min) <= 0,
-        "sign": sector_sign(z1_tilde, omega0, friction, tnl=tnl) <= 0,
+        "upper": sector_upper(z1_tilde, omega0, friction=friction, tnl=tnl, t_max=t_max) <= 0,
+        "lower": sector_lower(z1_tilde, omega0, friction=friction, tnl=tnl, t_min=t_min) <= 0,
+        "sign": sector_sign(z1_tilde, omega0, friction=friction, tnl=tnl) <= 0,
     }

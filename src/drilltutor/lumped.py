@@ -40,7 +40,7 @@ from .models._result import (
     limit_cycle_stats,
     stick_intervals_from_events,
 )
-from .operating import OperatingPoint, as_point
+from .operating import Gains, OperatingPoint, as_gains, as_point
 from .parameters import (
     FrictionParameters,
     LumpedParameters,
@@ -75,30 +75,32 @@ def _lp(lp: LumpedParameters | None) -> LumpedParameters:
 
 
 def physical_gains(
-    kp: float = 1e-3, ki: float = 10.0, params: NormalizedParameters | None = None
+    gains: Gains | OperatingPoint | None = None, *, params: NormalizedParameters | None = None
 ) -> tuple[float, float]:
     """The distributed model's PI gains (the paper's Eq. (9)) in physical units.
 
     Parameters
     ----------
-    kp, ki
-        Normalised gains.
+    gains
+        Normalised gains ``Gains(kp, ki)`` (or a point; ``None``: the paper's).
     params
         Normalised parameters (for ``u_scale``).
 
     Returns
     -------
     tuple of float
-        ``(Kp, Ki) = (kp, ki) / u_scale`` in N m s/rad and N m/rad.
+        ``(Kp, Ki) = (kp, ki) / u_scale`` in N m s/rad and N m/rad: the pair that
+        :func:`closed_loop_matrix`, :func:`stability_margin` and ``simulate_lumped(physical=)``
+        take.
     """
-    kp, ki = validate.nonnegative("kp", kp), validate.finite("ki", ki)
+    kp, ki = as_gains(gains)
     p = normalize() if validate.instance("params", params, NormalizedParameters) is None \
         else params
     return kp / p.u_scale, ki / p.u_scale
 
 
 def open_loop_matrices(
-    lp: LumpedParameters | None = None,
+    *, lp: LumpedParameters | None = None,
 ) -> tuple[NDArray, NDArray, NDArray, NDArray]:
     """State space of the lumped model (the paper's Table I) with ``T = 0``.
 
@@ -129,7 +131,7 @@ def open_loop_matrices(
     return A, B, C, E
 
 
-def lpm_transfer(lp: LumpedParameters | None = None) -> tuple[NDArray, NDArray]:
+def lpm_transfer(*, lp: LumpedParameters | None = None) -> tuple[NDArray, NDArray]:
     """``H_LPM = num / den`` (u1 -> Phi_b, ``T = 0``), polynomial coefficients (highest first).
 
     Parameters
@@ -156,7 +158,7 @@ def lpm_transfer(lp: LumpedParameters | None = None) -> tuple[NDArray, NDArray]:
     return np.array([p.lambda_b, p.k], dtype=float), den
 
 
-def lpm_poles(lp: LumpedParameters | None = None) -> NDArray[np.complex128]:
+def lpm_poles(*, lp: LumpedParameters | None = None) -> NDArray[np.complex128]:
     """Poles of ``H_LPM`` sorted by modulus (the first is the integrator ``s = 0``).
 
     Parameters
@@ -169,7 +171,7 @@ def lpm_poles(lp: LumpedParameters | None = None) -> NDArray[np.complex128]:
     numpy.ndarray
         The poles.
     """
-    _, den = lpm_transfer(lp)
+    _, den = lpm_transfer(lp=lp)
     r = np.roots(den)
     r[np.abs(r) < 1e-12 * np.max(np.abs(r))] = 0.0
     return r[np.argsort(np.abs(r))]
@@ -190,7 +192,7 @@ def H_LPM(s: ArrayLike, *, lp: LumpedParameters | None = None) -> NDArray[np.com
     numpy.ndarray
         ``H_LPM`` at ``s``.
     """
-    return _rational(lpm_transfer(lp), s)
+    return _rational(lpm_transfer(lp=lp), s)
 
 
 def _rational(num_den: tuple[NDArray, NDArray], s: ArrayLike) -> NDArray[np.complex128]:
@@ -200,7 +202,7 @@ def _rational(num_den: tuple[NDArray, NDArray], s: ArrayLike) -> NDArray[np.comp
     return np.polyval(num, s) / np.polyval(den, s)
 
 
-def lpm2_transfer(lp: LumpedParameters | None = None) -> tuple[NDArray, NDArray]:
+def lpm2_transfer(*, lp: LumpedParameters | None = None) -> tuple[NDArray, NDArray]:
     """``H_LPM2``: the two dominant poles of ``H_LPM`` (smallest modulus, which are also the
     closest to the imaginary axis here: ``0`` and a real pole) with the low-frequency gain
     matched: ``lim_{s->0} s H_LPM2(s) = lim_{s->0} s H_LPM(s)`` (H_LPM has an integrator,
@@ -216,8 +218,8 @@ def lpm2_transfer(lp: LumpedParameters | None = None) -> tuple[NDArray, NDArray]
     tuple of numpy.ndarray
         ``(num, den)`` of the reduction, ``den`` of degree two.
     """
-    num, den = lpm_transfer(lp)
-    poles = lpm_poles(lp)
+    num, den = lpm_transfer(lp=lp)
+    poles = lpm_poles(lp=lp)
     dom = poles[:2]
     if np.max(np.abs(dom.imag)) > 0:
         raise ParameterError("the two dominant poles are not real; H_LPM2 keeps a real pair")
@@ -228,7 +230,7 @@ def lpm2_transfer(lp: LumpedParameters | None = None) -> tuple[NDArray, NDArray]
     return np.array([k2]), den2
 
 
-def H_LPM2(s: ArrayLike, lp: LumpedParameters | None = None) -> NDArray[np.complex128]:
+def H_LPM2(s: ArrayLike, *, lp: LumpedParameters | None = None) -> NDArray[np.complex128]:
     """``H_LPM2(s)`` in rad / (N m).
 
     Parameters
@@ -243,7 +245,7 @@ def H_LPM2(s: ArrayLike, lp: LumpedParameters | None = None) -> NDArray[np.compl
     numpy.ndarray
         ``H_LPM2`` at ``s``, shaped like ``s``.
     """
-    return _rational(lpm2_transfer(lp), s)
+    return _rational(lpm2_transfer(lp=lp), s)
 
 
 def _friction_slope(omega0: float, fp: FrictionParameters) -> float:
@@ -252,20 +254,20 @@ def _friction_slope(omega0: float, fp: FrictionParameters) -> float:
 
 
 def closed_loop_matrix(
-    Kp: float,
-    Ki: float,
+    physical: tuple[float, float] | None = None,
     omega0: float = 5.0,
+    *,
     lp: LumpedParameters | None = None,
     friction: FrictionParameters | None = None,
-    *,
     linear_torque: bool = False,
 ) -> NDArray[np.float64]:
     """Jacobian of the PI closed loop at its equilibrium, states ``(theta, omega_r, omega_b, z2)``.
 
     Parameters
     ----------
-    Kp, Ki
-        Physical PI gains.
+    physical
+        Physical PI gains as one pair ``(Kp, Ki)`` [N m s/rad, N m/rad], e.g. from
+        :func:`physical_gains` (``None``: the paper's gains mapped by it).
     omega0
         Reference speed.
     lp, friction
@@ -281,7 +283,7 @@ def closed_loop_matrix(
     """
     p = _lp(lp)
     fp = FrictionParameters() if friction is None else friction
-    Kp, Ki = check_finite("Kp", Kp), check_finite("Ki", Ki)
+    Kp, Ki = _physical(physical, None)
     omega0 = check_finite("omega0", omega0)
     dT = fp.c_b if linear_torque else _friction_slope(omega0, fp)
     return np.array(
@@ -295,14 +297,15 @@ def closed_loop_matrix(
 
 
 def stability_margin(
-    Kp: float, Ki: float, omega0: float = 5.0, lp: LumpedParameters | None = None,
-    friction: FrictionParameters | None = None, *, linear_torque: bool = False,
+    physical: tuple[float, float] | None = None, omega0: float = 5.0, *,
+    lp: LumpedParameters | None = None, friction: FrictionParameters | None = None,
+    linear_torque: bool = False,
 ) -> float:
     """Largest real part of the eigenvalues of :func:`closed_loop_matrix` (< 0: stable).
 
     Parameters
     ----------
-    Kp, Ki, omega0, lp, friction, linear_torque
+    physical, omega0, lp, friction, linear_torque
         As for :func:`closed_loop_matrix`.
 
     Returns
@@ -310,7 +313,8 @@ def stability_margin(
     float
         The spectral abscissa of the linearisation.
     """
-    A = closed_loop_matrix(Kp, Ki, omega0, lp, friction, linear_torque=linear_torque)
+    A = closed_loop_matrix(physical, omega0, lp=lp, friction=friction,
+                           linear_torque=linear_torque)
     return float(np.max(np.linalg.eigvals(A).real))
 
 
@@ -487,17 +491,24 @@ def _fixed_constants(loop: _Loop) -> NDArray[np.float64]:
 LUMPED_SECONDS_PER_SECOND = 0.02
 
 
-def _setup(point, gains, t_end, x0, linear, lp, friction, params, n_out, name):
+def _physical(physical, point: OperatingPoint | None, params=None) -> tuple[float, float]:
+    """The validated physical pair ``(Kp, Ki)``; ``None``: the point's gains mapped."""
+    if physical is None:
+        return physical_gains(point, params=params)
+    if not isinstance(physical, (tuple, list)) or len(physical) != 2:
+        raise ParameterTypeError("physical must be a pair (Kp, Ki) of physical gains or None")
+    Kp, Ki = validate.finite("Kp", physical[0]), validate.finite("Ki", physical[1])
+    if Kp < 0:
+        raise ParameterError(f"Kp must be >= 0, got {Kp}")
+    return Kp, Ki
+
+
+def _setup(point, physical, t_end, x0, linear, lp, friction, params, n_out, name):
     """Validated inputs of a run: ``(point, loop, x0, t_end, n_out)``."""
     pt = as_point(point)
     t_end = validate.positive("t_end", t_end)
     linear = validate.boolean("linear", linear)
-    if gains is not None and (not isinstance(gains, (tuple, list)) or len(gains) != 2):
-        raise ParameterTypeError("gains must be a pair (Kp, Ki) of physical gains or None")
-    Kp, Ki = physical_gains(pt.kp, pt.ki, params) if gains is None else gains
-    Kp, Ki = validate.finite("Kp", Kp), validate.finite("Ki", Ki)
-    if Kp < 0:
-        raise ParameterError(f"Kp must be >= 0, got {Kp}")
+    Kp, Ki = _physical(physical, pt, params)
     y = np.zeros(4) if x0 is None else validate.real_array("x0", x0, allow_nonfinite=True).copy()
     if y.shape != (4,) or not np.all(np.isfinite(y)):
         raise ParameterError("x0 must be 4 finite values (theta, omega_r, omega_b, z2)")
@@ -542,7 +553,7 @@ def _first_mode(loop: _Loop, y) -> int:
 def simulate_lumped(
     point: OperatingPoint | None = None,
     *,
-    gains: tuple[float, float] | None = None,
+    physical: tuple[float, float] | None = None,
     t_end: float = 100.0,
     x0: ArrayLike | None = None,
     linear: bool = False,
@@ -562,9 +573,10 @@ def simulate_lumped(
     ----------
     point
         Operating point (default the paper's); its gains are the distributed model's,
-        mapped to physical units by :func:`physical_gains` unless ``gains`` is given.
-    gains
-        Physical gains ``(Kp, Ki)`` [N m s/rad, N m/rad], overriding the point's.
+        mapped to physical units by :func:`physical_gains` unless ``physical`` is given.
+    physical
+        Physical gains ``(Kp, Ki)`` [N m s/rad, N m/rad], overriding the point's (named
+        ``gains=`` before issue 19; ``gains`` always means normalised gains).
     t_end
         Horizon [s].
     x0
@@ -583,7 +595,7 @@ def simulate_lumped(
     LumpedResult
         The run (``z1`` is the bit speed).
     """
-    pt, loop, y, t_end, n_out = _setup(point, gains, t_end, x0, linear, lp, friction, params,
+    pt, loop, y, t_end, n_out = _setup(point, physical, t_end, x0, linear, lp, friction, params,
                                        n_out, "simulate_lumped")
     tt, Y, M, events = _integrate(loop, y, t_end, n_out,
                                   validate.in_range("rtol", rtol, 1e-14, 0.1))
@@ -593,7 +605,7 @@ def simulate_lumped(
 def simulate_lumped_fixed(
     point: OperatingPoint | None = None,
     *,
-    gains: tuple[float, float] | None = None,
+    physical: tuple[float, float] | None = None,
     t_end: float = 100.0,
     x0: ArrayLike | None = None,
     linear: bool = False,
@@ -614,7 +626,7 @@ def simulate_lumped_fixed(
 
     Parameters
     ----------
-    point, gains, t_end, x0, linear, lp, friction, params
+    point, physical, t_end, x0, linear, lp, friction, params
         As for :func:`simulate_lumped`.
     n_out
         Output samples (``>= 3``), evenly spaced over ``[0, t_end]``.
@@ -629,7 +641,7 @@ def simulate_lumped_fixed(
     """
     from . import _lumped_scheme
 
-    pt, loop, y, t_end, n_out = _setup(point, gains, t_end, x0, linear, lp, friction, params,
+    pt, loop, y, t_end, n_out = _setup(point, physical, t_end, x0, linear, lp, friction, params,
                                        n_out, "simulate_lumped_fixed")
     dt = validate.in_range("dt", dt, 0.0, 0.1, lo_open=True)
     mode = _first_mode(loop, y)

@@ -26,10 +26,10 @@ def _run(args: argparse.Namespace) -> dict:
         "mu_max": mu_max(Gains(kp=kp), params=params),
         "kp_delay_bound": kp_delay_bound(params=params),
         "delay_robust": delay_robust(Gains(kp=kp), params=params),
-        "T0": T0(omega0, fr),
-        "T_min": T_min(fr),
-        "T_max": T_max(fr),
-        "static_bound": static_bound(fr),
+        "T0": T0(omega0, friction=fr),
+        "T_min": T_min(friction=fr),
+        "T_max": T_max(friction=fr),
+        "static_bound": static_bound(friction=fr),
     }
     table = [["parameter", "value", "printed (Table III)"]]
     for key in _PRINTED_KEYS:

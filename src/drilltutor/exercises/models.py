@@ -115,10 +115,10 @@ def check_coulomb_speed(answer: float, *, percent: float = 1.0,
     top = 100.0 * (fp.mu_sb - fp.mu_cb) / fp.mu_cb
     if not (0.0 < p < top):
         raise ParameterError(f"percent must be in (0, {top:.4g}), got {percent}")
-    tmin = T_min(fp)
+    tmin = T_min(friction=fp)
 
     def excess(theta: float) -> float:
-        return float(T_nl(theta, fp)) / tmin - 1.0 - p / 100.0
+        return float(T_nl(theta, friction=fp)) / tmin - 1.0 - p / 100.0
 
     hi = 1.0
     while excess(hi) > 0.0:  # T_nl decreases to T_min, so this ends
@@ -148,7 +148,7 @@ def check_physical_kp(answer: float, *, gains: Gains | OperatingPoint | None = N
     from ..lumped import physical_gains
 
     kp, ki = as_gains(gains)
-    expected = physical_gains(kp, ki, _params(params))[0]
+    expected = physical_gains(Gains(kp, ki), params=_params(params))[0]
     return check_number(answer, expected, rtol=1e-2, name="K_p", unit="N m s/rad")
 
 
@@ -158,14 +158,14 @@ def _lumped_critical(kp: float, ki: float) -> float:
 
     from ..lumped import physical_gains, stability_margin
 
-    Kp, Ki = physical_gains(kp, ki)
+    Kp, Ki = physical_gains(Gains(kp, ki))
     grid = np.linspace(0.25, 40.0, 160)
-    margin = np.array([stability_margin(Kp, Ki, w) for w in grid])
+    margin = np.array([stability_margin((Kp, Ki), w) for w in grid])
     unstable = np.flatnonzero(margin >= 0.0)
     if unstable.size == 0 or unstable[-1] == grid.size - 1:
         raise ParameterError("no loss of stability of the lumped loop for 0.25 <= Omega0 <= 40")
     k = unstable[-1]
-    return brentq(lambda w: stability_margin(Kp, Ki, w), grid[k], grid[k + 1], xtol=1e-10)
+    return brentq(lambda w: stability_margin((Kp, Ki), w), grid[k], grid[k + 1], xtol=1e-10)
 
 
 def check_lumped_critical_speed(answer: float, *,

@@ -61,7 +61,7 @@ def lumped_explorer(
     def compute(omega0: float, kp: float, ki: float) -> dict:
         point = OperatingPoint(omega0, kp, ki)
         r = simulate_lumped_fixed(point, t_end=t_end, n_out=601, dt=dt)
-        margin = stability_margin(*physical_gains(kp, ki), omega0)
+        margin = stability_margin(physical_gains(point), omega0)
         stuck = r.stuck & np.isfinite(r.z1)
         return {"data": [{"x": r.t, "y": r.z1}, {"x": r.t, "y": r.omega_r},
                          {"x": [0.0, t_end], "y": [omega0, omega0]},

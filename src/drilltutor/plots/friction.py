@@ -51,20 +51,21 @@ def torque_figure(
     theta = np.concatenate([theta[theta < 0], [np.nan], theta[theta > 0]])
 
     def law(p):
-        return finite_or_nan(np.where(np.isnan(theta), np.nan, T_nl(np.nan_to_num(theta), p)))
+        return finite_or_nan(np.where(np.isnan(theta), np.nan, T_nl(np.nan_to_num(theta),
+                                                                    friction=p)))
 
     ax.plot(theta, law(fp) / 1e3, color="C0", lw=2.2, label=r"$T_{nl}(\theta)$")
     if reference is not None:
         ax.plot(theta, law(reference) / 1e3, "--", color="0.5", label="printed law")
     if set_valued:
-        b = static_bound(fp) / 1e3
+        b = static_bound(friction=fp) / 1e3
         ax.plot([0, 0], [-b, b], color="C3", lw=3, label=r"stick: $|T| \leq T_{sb}\mu_{sb}$")
     ax.axhline(fp.T_min / 1e3, color="C2", ls=":", label=r"$\pm T_{min}$")
     ax.axhline(-fp.T_min / 1e3, color="C2", ls=":")
     ax.axhline(fp.T_max / 1e3, color="C1", ls=":", label=r"$\pm T_{max}$")
     ax.axhline(-fp.T_max / 1e3, color="C1", ls=":")
     if omega0 is not None:
-        t0 = float(T_nl(omega0, fp)) / 1e3
+        t0 = float(T_nl(omega0, friction=fp)) / 1e3
         ax.plot([omega0], [t0], "ko", label=rf"$T_0 = T_{{nl}}(\Omega_0 = {omega0:g})$")
     ax.set_xlabel(r"bit speed $\theta = \Phi_t(L, t)$ [rad/s]")
     ax.set_ylabel("torque [kN m]")
