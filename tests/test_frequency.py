@@ -52,7 +52,7 @@ def fd_bvp(s, p, nodes=4001):
 def test_closed_form_matches_finite_differences(s, convention):
     p = normalize(convention=convention)
     ref = fd_bvp(s, p)
-    got = H_DPM_normalized(s, p)
+    got = H_DPM_normalized(s, params=p)
     assert abs(got - ref) < 1e-5 * abs(ref), (got, ref)  # tolerance: FD error ~ (lambda h)^2
 
 
@@ -71,7 +71,7 @@ def test_branch_of_square_root_does_not_matter():
     # the formula is even in lambda: evaluate with -lambda explicitly
     ch, sh = np.cosh(-lam), np.sinh(-lam)
     den = -lam * (s**2 * ch - P.alpha1 * lam * sh) + P.g * s * (s**2 * sh - P.alpha1 * lam * ch)
-    assert np.allclose(-P.alpha1 * lam / den, H_DPM_normalized(s, P), rtol=1e-12)
+    assert np.allclose(-P.alpha1 * lam / den, H_DPM_normalized(s, params=P), rtol=1e-12)
 
 
 def test_bode_models_and_resonances():

@@ -253,7 +253,7 @@ def test_complex_and_wrong_typed_input_is_rejected():
 def test_equilibrium_and_initial_kinds_take_points():
     pt = OperatingPoint(omega0=7.0, ki=5.0)
     eq = equilibrium(pt, params=P)
-    ic = ic_perturbed(P, pt, 0.0)
+    ic = ic_perturbed(pt, 0.0, params=P)
     x = np.linspace(0, 1, 11)
     px, ptv, z = ic.on_grid(x)
     assert np.allclose(px, eq.phi_x(x)) and np.allclose(ptv, 7.0)

@@ -47,12 +47,12 @@ def test_consistent_convention_scales_top_conditions_by_length():
 def test_consistent_normalisation_matches_top_condition():
     # phi(x) = Phi(x L): G J Phi_X(0) = g Phi_t(0) - u1 must read phi_x(0) = g~ phi_t(0) - u1~
     phys = PhysicalParameters()
-    p = normalize(phys, "consistent")
+    p = normalize(phys, convention="consistent")
     Phi_X0, Phi_t0 = 0.37, -1.9
     u1 = phys.g * Phi_t0 - phys.G * phys.J * Phi_X0  # the physical condition holds
     phi_x0 = phys.L * Phi_X0
     assert phi_x0 == pytest.approx(p.g * Phi_t0 - p.u_scale * u1)
-    q = normalize(phys, "paper")
+    q = normalize(phys, convention="paper")
     assert phi_x0 != pytest.approx(q.g * Phi_t0 - q.u_scale * u1)
 
 

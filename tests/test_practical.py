@@ -52,14 +52,14 @@ def pm3():
 
 @pytest.fixture(scope="module")
 def cert_rigorous(pm3):
-    info, cert = solve_practical(pm3, 0.012, STICK_VALID)
+    info, cert = solve_practical(pm3, 0.012, options=STICK_VALID)
     assert info["verdict"] == "feasible"
     return info, cert
 
 
 @pytest.fixture(scope="module")
 def cert_printed(pm3):
-    info, cert = solve_practical(pm3, 0.012, PAPER)
+    info, cert = solve_practical(pm3, 0.012, options=PAPER)
     assert info["verdict"] == "feasible"
     return info, cert
 
@@ -125,8 +125,8 @@ def test_rigorous_bound_is_an_exact_identity_along_the_pde(N):
     v = PracticalVariables(P, S1, S2, R1, R2, Q, taus=(0.0,) * 4, tau0=tau0, v_max=v_max)
     M = xi_matrix(pm, v, form="rigorous", sectors="stick")
     lhs = s["xi_bar"] @ M @ s["xi_bar"] - (Vdot + tau0 * (V - v_max))
-    G0 = gamma_mu(m, S1, S2, R1, R2, Q, 0.5 * tau0, 0.0)
-    G1 = gamma_mu(m, S1, S2, R1, R2, Q, 0.5 * tau0, 1.0)
+    G0 = gamma_mu(m, S1, S2, R1, R2, Q, 0.0, mu=0.5 * tau0)
+    G1 = gamma_mu(m, S1, S2, R1, R2, Q, 1.0, mu=0.5 * tau0)
     Gx = np.einsum("ij,n->ijn", G0, 1 - x) + np.einsum("ij,n->ijn", G1, x)  # affine in x
     Qx = np.einsum("ij,n->ijn", Q, np.ones_like(x))
     bessel = sum((2 * k + 1) * s["X"][k] @ Q @ s["X"][k] for k in range(N + 1))
@@ -462,7 +462,7 @@ def test_order_zero_certified_where_a_certificate_exists():
     """N = 0 was "inconclusive" (Clarabel stopped at "inaccurate" under the fixed absolute
     margin); the scaled solve certifies it, by the paper's LMI and the stick-valid one."""
     pm0 = build_practical(0, OperatingPoint(omega0=OMEGA0, kp=KP, ki=KI))
-    info, cert = solve_practical(pm0, 1e-3, PAPER)
+    info, cert = solve_practical(pm0, 1e-3, options=PAPER)
     assert info["verdict"] == "feasible" and info["status"] == "optimal"
     assert all(v > 0 for v in info["margins"].values())
     # the certificate in the original units passes the unscaled numpy check too
@@ -482,7 +482,7 @@ def test_bound_does_not_depend_on_the_units_at_order_one():
     for unit in (1e3, None, 1e5):
         pm = build_practical(1, OperatingPoint(omega0=OMEGA0, kp=KP, ki=KI), torque_unit=unit)
         for v in (1.0, 1e4, 1e8):
-            info, _ = solve_practical(pm, tau0, PAPER.replace(v_max=v))
+            info, _ = solve_practical(pm, tau0, options=PAPER.replace(v_max=v))
             assert info["verdict"] == "feasible"
             xs.append(info["X"])
     assert max(xs) / min(xs) - 1 < 2e-3

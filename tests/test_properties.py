@@ -112,7 +112,8 @@ def test_energy_balance_along_linear_runs(kp, ki, amplitude):
              profiles=1)
     x, times, chi = r.profiles()
     idx = np.searchsorted(r.t, times)
-    E = np.array([physical_energy(p1, r.eq, ki, x, chi[i], (r.z1[j], r.z2[j]))
+    E = np.array([physical_energy(Gains(kp, ki), r.eq, x, chi[i], (r.z1[j], r.z2[j]),
+                                   params=p1)
                   for i, j in enumerate(idx)])
     d = chi - r.eq.chi(x)[None]
     pt = 0.5 * (d[..., 0] + d[..., 1])

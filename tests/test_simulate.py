@@ -37,7 +37,7 @@ from drilltutor.models import (
     sweep_omega0,
 )
 from drilltutor.models import simulate as run
-from drilltutor.operating import OperatingPoint
+from drilltutor.operating import Gains, OperatingPoint
 from drilltutor.parameters import normalize
 
 P = normalize()
@@ -398,7 +398,7 @@ def test_agrees_with_method_of_lines_from_rest():
 def test_gamma_zero_matches_neutral_delay_form(linear):
     p0 = dataclasses.replace(P, gamma_t=0.0)
     om, kp, ki, A = 10.0, 1e-3, 10.0, 0.2  # no stick phase within 6 s
-    ic = ic_perturbed(p0, _point(om, kp, ki), A)
+    ic = ic_perturbed(_point(om, kp, ki), A, params=p0)
     eq = equilibrium(_point(om, kp, ki), params=p0)
 
     def chi(xv, sign):
@@ -422,7 +422,8 @@ def _phys_energy_series(p, r, ki):
     return (
         times,
         np.array(
-            [physical_energy(p, r.eq, ki, x, chi[i], (r.z1[j], r.z2[j])) for i, j in enumerate(idx)]
+            [physical_energy(Gains(ki=ki), r.eq, x, chi[i], (r.z1[j], r.z2[j]), params=p)
+             for i, j in enumerate(idx)]
         ),
         idx,
     )
@@ -461,7 +462,7 @@ def test_energy_balance_with_dissipation():
         omega0=om,
         kp=kp,
         ki=ki,
-        ic=ic_energy(p1, _point(om, kp, ki)),
+        ic=ic_energy(_point(om, kp, ki), params=p1),
         t_end=5.0,
         cells=160,
         linear=True,
@@ -553,7 +554,7 @@ def test_batch_equals_single_runs():
 
 
 def test_batched_initial_conditions_and_paper_scheme():
-    ics = [ic_perturbed(P, _point(5.0), a) for a in (0.0, 0.2)]
+    ics = [ic_perturbed(_point(5.0), a, params=P) for a in (0.0, 0.2)]
     rs = run(_point(5.0), ic=ics, t_end=5.0, scheme=FirstOrder(cells=20))
     assert len(rs) == 2
     assert np.max(np.abs(rs[0].z1 - 5.0)) < 1e-9  # A = 0 is the equilibrium
@@ -640,7 +641,7 @@ def test_axial_cascade_steady_speed_and_order():
     r = simulate(P, omega0=10.0, ic="equilibrium", t_end=60.0, cells=20, linear=True)
     a = simulate_axial(r, cells=40)
     T = P.c_b * 10.0 + float(T_nl(10.0, friction=P.friction))
-    v = axial_steady_speed(P, T)
+    v = axial_steady_speed(T, params=P)
     assert a.v_inf == pytest.approx(v)
     assert abs(a.y1[-1] - v) < 1e-6 * abs(v)  # settles to the steady axial speed
     # psi_xx = gamma_a v / c_a^2 and both boundary rows hold at that speed

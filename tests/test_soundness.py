@@ -224,7 +224,7 @@ def test_eigen_recheck_of_a_nan_matrix_is_nan():
     X = np.eye(3)
     X[0, 1] = np.inf
     assert np.isnan(min_eig(X)) and np.isnan(max_eig(X))
-    assert decide("optimal", {"m": min_eig(X)}, 1e-6) == "inconclusive"
+    assert decide("optimal", {"m": min_eig(X)}, tol=1e-6) == "inconclusive"
 
 
 # ---- item 5: no writable cache location: numba compiles without a cache ----

@@ -79,8 +79,9 @@ def test_delay_destabilises_only_beyond_bound_undamped():
 
 
 def test_damped_bound_larger_and_undamped_equals_paper():
-    assert math.isclose(sp.damped_kp_delay_bound(PU), kp_delay_bound(params=PU), rel_tol=1e-6)
-    assert sp.damped_kp_delay_bound(P0) > 10 * kp_delay_bound(params=P0)
+    assert math.isclose(sp.damped_kp_delay_bound(params=PU), kp_delay_bound(params=PU),
+                        rel_tol=1e-6)
+    assert sp.damped_kp_delay_bound(params=P0) > 10 * kp_delay_bound(params=P0)
 
 
 def test_bad_input():

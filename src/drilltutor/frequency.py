@@ -45,7 +45,7 @@ __all__ = [
 
 
 def H_DPM_normalized(
-    s: ArrayLike, params: NormalizedParameters | None = None
+    s: ArrayLike, *, params: NormalizedParameters | None = None
 ) -> NDArray[np.complex128]:
     """``phi(1) / u1_tilde`` of the linearised torsional DPM with ``T = 0``.
 
@@ -90,10 +90,10 @@ def H_DPM(
         The complex transfer function ``u1 -> Phi(L)`` at ``s``.
     """
     p = as_normalized(params)
-    return p.u_scale * H_DPM_normalized(s, p)
+    return p.u_scale * H_DPM_normalized(s, params=p)
 
 
-def dpm_speed_dc_gain(params: NormalizedParameters | None = None) -> float:
+def dpm_speed_dc_gain(*, params: NormalizedParameters | None = None) -> float:
     """``lim_{s -> 0} s H_DPM(s) = u_scale / (g + gamma_t / c^2)`` (steady bit speed per N m).
 
     Parameters

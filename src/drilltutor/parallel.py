@@ -28,6 +28,7 @@ R = TypeVar("R")
 def map_jobs(
     fn: Callable[[J], R],
     jobs: Iterable[J],
+    *,
     executor: Executor | None = None,
     progress: bool = True,
     desc: str | None = None,

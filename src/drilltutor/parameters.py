@@ -289,7 +289,7 @@ class NormalizedParameters:
 
 
 def normalize(
-    physical: PhysicalParameters | None = None, convention: Convention = "paper"
+    physical: PhysicalParameters | None = None, *, convention: Convention = "paper"
 ) -> NormalizedParameters:
     """Compute every entry of Table III from the physical values.
 

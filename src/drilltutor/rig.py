@@ -191,7 +191,7 @@ class Rig:
     @property
     def params(self) -> NormalizedParameters:
         """The normalised parameters (the paper's Table III) of this string."""
-        return normalize(self.physical, self.convention)
+        return normalize(self.physical, convention=self.convention)
 
     @property
     def kp_si(self) -> float:
@@ -346,7 +346,7 @@ def _string(flat: dict[str, Any], where: str) -> tuple[dict[str, float], list[st
 
 def _controller(flat: dict[str, Any], where: str, p: PhysicalParameters,
                 convention: str) -> tuple[float, float]:
-    scale = normalize(p, convention).u_scale
+    scale = normalize(p, convention=convention).u_scale
     gains = []
     for name in ("kp", "ki"):
         norm, si = f"controller.{name}", f"controller.{name}_si"

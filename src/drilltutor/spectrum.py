@@ -634,7 +634,7 @@ def delayed_chain_limit(
 
 
 def damped_kp_delay_bound(
-    params: NormalizedParameters | None = None, *, gamma_t: float | None = None
+    *, params: NormalizedParameters | None = None, gamma_t: float | None = None
 ) -> float:
     """Largest ``kp`` for which :func:`delayed_chain_limit` is ``<= 0`` (small-delay robust).
 

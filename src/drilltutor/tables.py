@@ -170,8 +170,8 @@ def normalized_table(p: PhysicalParameters | None = None) -> list[list[object]]:
         Header ``[parameter, expression, printed, paper, consistent]``; the printed column
         comes from :data:`drilltutor.paper.PRINTED`.
     """
-    paper = normalize(p, "paper").as_dict()
-    consistent = normalize(p, "consistent").as_dict()
+    paper = normalize(p, convention="paper").as_dict()
+    consistent = normalize(p, convention="consistent").as_dict()
     rows: list[list[object]] = [["parameter", "expression", "printed", "paper", "consistent"]]
     for key, printed in PRINTED_NORMALIZED.items():
         rows.append([key, _NORM_EXPR[key], printed, paper[key], consistent[key]])
@@ -195,7 +195,7 @@ def notation_rows(p: PhysicalParameters | None = None) -> list[list[object]]:
         Header and one row per symbol of the book's notation page.
     """
     p = p or PhysicalParameters()
-    norm = normalize(p, "paper").as_dict()
+    norm = normalize(p, convention="paper").as_dict()
     rows: list[list[object]] = [["symbol", "meaning", "unit", "physical value",
                                  "normalised value (paper)"]]
     for key, value in asdict(LumpedParameters()).items():

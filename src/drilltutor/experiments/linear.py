@@ -205,7 +205,7 @@ class DecayTable:
         return values[self.orders.index(N)]
 
 
-def decay_table(res: Resolution | None = None, executor=None) -> DecayTable:
+def decay_table(res: Resolution | None = None, *, executor=None) -> DecayTable:
     """The paper's Table IV in the printed and the rigorous form of Corollary 1.
 
     Parameters
@@ -412,7 +412,7 @@ def _true_ok_job(job: tuple[float, tuple[float, ...], float]) -> list[bool]:
     return _true_ok_row(*job)
 
 
-def kpki_map(res: Resolution | None = None, executor=None) -> KpKiMap:
+def kpki_map(res: Resolution | None = None, *, executor=None) -> KpKiMap:
     """The paper's Fig. 6 in both forms of Corollary 1, beside the exact spectrum.
 
     Parameters

@@ -93,7 +93,7 @@ def _bound_job(job: tuple[BoundOptions, float, int]):
     return E.bound(options, PAPER_POINT.replace(omega0=omega0), N)
 
 
-def xbound_order(res: Resolution | None = None, executor=None) -> XboundOrder:
+def xbound_order(res: Resolution | None = None, *, executor=None) -> XboundOrder:
     """The paper's Fig. 8 and the three bounds at ``N = 5``.
 
     Parameters
@@ -145,7 +145,7 @@ class XboundOmega0:
         return float(100.0 * (fin.max() - fin.min()) / fin.min())
 
 
-def xbound_omega0(res: Resolution | None = None, executor=None) -> XboundOmega0:
+def xbound_omega0(res: Resolution | None = None, *, executor=None) -> XboundOmega0:
     """The paper's Fig. 9.
 
     Parameters
@@ -205,7 +205,7 @@ class EnergyVsBound:
                 "rigorous, eps_1, stick sectors": self.rigorous_bound}
 
 
-def energy_vs_bound(res: Resolution | None = None, executor=None) -> EnergyVsBound:
+def energy_vs_bound(res: Resolution | None = None, *, executor=None) -> EnergyVsBound:
     """The paper's Fig. 10.
 
     Parameters
@@ -309,7 +309,7 @@ def _ki_limit_fixed_tau0(values: Sequence[float], tol: float,
     return lo, hi, v_hi
 
 
-def best_ki(res: Resolution | None = None, executor=None) -> BestKi:
+def best_ki(res: Resolution | None = None, *, executor=None) -> BestKi:
     """The paper's Fig. 11a and the largest ``ki`` certified at fixed ``tau0``.
 
     Parameters
@@ -357,7 +357,7 @@ class BestKp:
         return math.isfinite(k) and k <= lo + 0.1 * (hi - lo)
 
 
-def best_kp(res: Resolution | None = None, executor=None) -> BestKp:
+def best_kp(res: Resolution | None = None, *, executor=None) -> BestKp:
     """The paper's Fig. 11b.
 
     Parameters

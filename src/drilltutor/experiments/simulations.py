@@ -82,7 +82,7 @@ class BasinRuns(_LabelledRuns):
     )
 
 
-def basin_runs(res: Resolution | None = None, executor=None) -> BasinRuns:
+def basin_runs(res: Resolution | None = None, *, executor=None) -> BasinRuns:
     """The paper's Fig. 7a.
 
     Parameters
@@ -120,7 +120,7 @@ class HighSpeedRun(_LabelledRuns):
     _LABELS: ClassVar[tuple[tuple[str, str], ...]] = (("run", "nonlinear, filippov"),)
 
 
-def high_speed_run(res: Resolution | None = None, executor=None) -> HighSpeedRun:
+def high_speed_run(res: Resolution | None = None, *, executor=None) -> HighSpeedRun:
     """The paper's Fig. 7b.
 
     Parameters
@@ -189,7 +189,7 @@ class StickSlipRuns(_LabelledRuns):
     )
 
 
-def stick_slip_runs(res: Resolution | None = None, executor=None) -> StickSlipRuns:
+def stick_slip_runs(res: Resolution | None = None, *, executor=None) -> StickSlipRuns:
     """The paper's Fig. 7c in the Filippov and the paper's first-order scheme.
 
     Parameters

@@ -149,7 +149,7 @@ def gamma_extra(m, S1, S2, R1, R2, Q, x: float):
     return m.c * R + 0.5 * m.gamma_t * U_matrix(S1, S2, R1, R2, x) - Q
 
 
-def gamma_mu(m, S1, S2, R1, R2, Q, mu, x: float, form: str = DEFAULT_FORM):
+def gamma_mu(m, S1, S2, R1, R2, Q, x: float, *, mu, form: str = DEFAULT_FORM):
     """The boundary condition at ``x`` with decay rate ``mu`` (Corollary 1, Theorem 2).
 
     Parameters
@@ -158,11 +158,11 @@ def gamma_mu(m, S1, S2, R1, R2, Q, mu, x: float, form: str = DEFAULT_FORM):
         Carrier of ``c`` and ``gamma_t``.
     S1, S2, R1, R2, Q
         Decision variables.
-    mu
-        Decay rate (Theorem 2 uses ``tau0 / 2``).
     x
         0 or 1 (the condition is affine in ``x``, so ``>= 0`` at both ends gives ``>= 0`` on
         ``[0, 1]``).
+    mu
+        Decay rate (Theorem 2 uses ``tau0 / 2``).
     form
         ``"rigorous"``: ``Gamma_x(mu) = c R + (gamma_t/2) U(x) - 2 mu W(x) - Q``, what the
         derivative ``dV_N/dt + 2 mu V_N`` needs; ``"printed"``: the paper's Eq. (12)

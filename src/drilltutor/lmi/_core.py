@@ -241,7 +241,7 @@ def max_eig(X) -> float:
     return float(_sym_eigs(X)[-1])
 
 
-def decide(status: str, slacks: Mapping[str, float], tol: float, *,
+def decide(status: str, slacks: Mapping[str, float], *, tol: float,
            proven_infeasible: bool = False) -> str:
     """The verdict rule shared by every LMI of the package.
 

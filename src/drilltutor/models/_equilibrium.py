@@ -71,15 +71,15 @@ def grid(cells: int) -> NDArray[np.float64]:
     return np.linspace(0.0, 1.0, check_cells(cells) + 1)
 
 
-def time_step(params: NormalizedParameters | None, cells: int) -> float:
+def time_step(cells: int, *, params: NormalizedParameters | None = None) -> float:
     """The step ``dt = dx / c = 1 / (c cells)`` of the second-order scheme.
 
     Parameters
     ----------
-    params
-        Normalised parameters.
     cells
         Number of cells.
+    params
+        Normalised parameters (``None``: the paper's).
 
     Returns
     -------

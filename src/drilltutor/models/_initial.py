@@ -266,14 +266,14 @@ def ic_rest() -> InitialCondition:
 
 
 def ic_equilibrium(
-    params: NormalizedParameters | None = None, point: OperatingPoint | None = None
+    point: OperatingPoint | None = None, *, params: NormalizedParameters | None = None
 ) -> InitialCondition:
     """Start at ``X_inf`` (see :class:`AtEquilibrium`).
 
     Parameters
     ----------
-    params, point
-        Normalised parameters and operating point (``None``: the defaults).
+    point, params
+        Operating point and normalised parameters (``None``: the paper's).
 
     Returns
     -------
@@ -284,15 +284,16 @@ def ic_equilibrium(
 
 
 def ic_perturbed(
-    params: NormalizedParameters | None = None,
     point: OperatingPoint | None = None,
     amplitude: float = 0.1,
+    *,
+    params: NormalizedParameters | None = None,
 ) -> InitialCondition:
     """The perturbed equilibrium of the paper's Figs. 6 and 7c (see :class:`Perturbed`).
 
     Parameters
     ----------
-    params, point
+    point, params
         As in :func:`ic_equilibrium`; this point's equilibrium is perturbed.
     amplitude
         ``A`` of ``(1 + A sin x)``.
@@ -306,13 +307,13 @@ def ic_perturbed(
 
 
 def ic_energy(
-    params: NormalizedParameters | None = None, point: OperatingPoint | None = None
+    point: OperatingPoint | None = None, *, params: NormalizedParameters | None = None
 ) -> InitialCondition:
     """The data of the paper's Fig. 5 (see :class:`EnergyTest`).
 
     Parameters
     ----------
-    params, point
+    point, params
         As in :func:`ic_equilibrium` (the equilibrium the data scale).
 
     Returns
@@ -352,17 +353,17 @@ def ic_from_angle(
 
 
 def initial_condition(
-    kind: str, params: NormalizedParameters | None = None,
-    point: OperatingPoint | None = None, amplitude: float = 0.1,
+    point: OperatingPoint | None, kind: str, *,
+    params: NormalizedParameters | None = None, amplitude: float = 0.1,
 ) -> InitialCondition:
     """One of :data:`IC_KINDS` by name, built for ``point``.
 
     Parameters
     ----------
+    point, params
+        As in :func:`ic_equilibrium` (the ``"rest"`` kind ignores them).
     kind
         ``"rest"``, ``"equilibrium"``, ``"perturbed"`` or ``"energy"``.
-    params, point
-        As in :func:`ic_equilibrium` (the ``"rest"`` kind ignores them).
     amplitude
         ``A`` of ``"perturbed"`` (ignored by the other kinds).
 

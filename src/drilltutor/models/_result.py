@@ -8,7 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .. import validate
-from ..operating import OperatingPoint
+from ..operating import Gains, OperatingPoint, as_gains
 from ..parameters import NormalizedParameters, as_normalized
 from ._equilibrium import Equilibrium
 
@@ -309,22 +309,23 @@ def _deviation(eq: Equilibrium, x: ArrayLike, chi: ArrayLike, z: ArrayLike):
 
 
 def energy_norm(
-    params: NormalizedParameters | None,
     eq: Equilibrium,
     x: ArrayLike,
     chi: ArrayLike,
     z: ArrayLike,
+    *,
+    params: NormalizedParameters | None = None,
 ) -> float:
     """``||X - X_inf||_H^2``, the norm of the paper's Theorem 1, for one state.
 
     Parameters
     ----------
-    params
-        Normalised parameters (unused: the norm is written in Riemann coordinates).
     eq
         The equilibrium.
     x, chi, z
         Nodes, Riemann profiles ``(n_x, 2)`` and ``(z1, z2)``.
+    params
+        Normalised parameters (unused: the norm is written in Riemann coordinates).
 
     Returns
     -------
@@ -339,12 +340,13 @@ def energy_norm(
 
 
 def physical_energy(
-    params: NormalizedParameters | None,
+    gains: Gains | OperatingPoint | None,
     eq: Equilibrium,
-    ki: float,
     x: ArrayLike,
     chi: ArrayLike,
     z: ArrayLike,
+    *,
+    params: NormalizedParameters | None = None,
 ) -> float:
     """Mechanical energy of the deviation, for the balance identity of the linear loop.
 
@@ -354,14 +356,14 @@ def physical_energy(
 
     Parameters
     ----------
-    params
-        Normalised parameters.
+    gains
+        PI gains (``Gains`` or a point; ``None``: the paper's); only ``ki`` enters ``E``.
     eq
         The equilibrium.
-    ki
-        Integral gain.
     x, chi, z
         Nodes, Riemann profiles ``(n_x, 2)`` and ``(z1, z2)``.
+    params
+        Normalised parameters.
 
     Returns
     -------
@@ -371,7 +373,7 @@ def physical_energy(
     from scipy.integrate import trapezoid
 
     p = as_normalized(params)
-    ki = validate.finite("ki", ki)
+    ki = as_gains(gains).ki
     x, d, z = _deviation(eq, x, chi, z)
     field_part = 0.25 * trapezoid(d[:, 0] ** 2 + d[:, 1] ** 2, x)
     c2 = p.c**2

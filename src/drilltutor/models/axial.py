@@ -55,18 +55,18 @@ class AxialResult:
 
 
 def axial_steady_speed(
-    params: NormalizedParameters | None, torque: float, u2: float = 0.0
+    torque: float, u2: float = 0.0, *, params: NormalizedParameters | None = None
 ) -> float:
     """Steady ``psi_t`` of the axial wave under a constant torque.
 
     Parameters
     ----------
-    params
-        Normalised parameters.
     torque
         Constant bit torque ``T``.
     u2
         Constant normalised top force.
+    params
+        Normalised parameters (``None``: the paper's).
 
     Returns
     -------
@@ -173,5 +173,5 @@ def simulate_axial(
         torque=torque,
         cells=n,
         dt=dt,
-        v_inf=float(axial_steady_speed(p, float(torque[-1]), u2)),
+        v_inf=float(axial_steady_speed(float(torque[-1]), u2, params=p)),
     )

@@ -16,8 +16,8 @@ __all__ = ["torque_figure"]
 
 @styled
 def torque_figure(
-    friction: FrictionParameters | None = None,
     *,
+    friction: FrictionParameters | None = None,
     theta_max: float = 20.0,
     omega0: float | None = 5.0,
     set_valued: bool = True,

@@ -85,8 +85,8 @@ def spectrum_figure(
 def delay_figure(
     delays: Sequence[float],
     abscissas: Mapping[str, Sequence[float]],
-    limits: Mapping[str, float] | None = None,
     *,
+    limits: Mapping[str, float] | None = None,
     title: str = "",
 ) -> Figure:
     """Rightmost real part vs the delay ``h`` (log axis), one curve per ``kp`` label;

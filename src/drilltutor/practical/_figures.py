@@ -149,7 +149,7 @@ def typo_study(N: int = 5, point: OperatingPoint | None = None, *,
     }
     out = {}
     for label, flags in cases.items():
-        info, _ = solve_practical(variant(*flags), tau0, PAPER)
+        info, _ = solve_practical(variant(*flags), tau0, options=PAPER)
         out[label] = info["X"]
     return out
 

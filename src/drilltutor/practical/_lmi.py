@@ -182,7 +182,7 @@ def verify_certificate(pm: PracticalMatrices, cert: PracticalVariables, *, form:
     out["S"] = s * float(min(c.S1, c.S2))
     out["Q"] = s * min_eig(c.Q)
     for x in (0.0, 1.0):
-        out[f"Gamma_{int(x)}"] = s * min_eig(gamma_mu(m, c.S1, c.S2, c.R1, c.R2, c.Q, mu, x))
+        out[f"Gamma_{int(x)}"] = s * min_eig(gamma_mu(m, c.S1, c.S2, c.R1, c.R2, c.Q, x, mu=mu))
     return out
 
 
@@ -266,7 +266,7 @@ class _PracticalLMI:
             cons.append(sym(X) << -mg * np.eye(nb))
         mu = 0 if opts.form == "printed" else 0.5 * self.tau0
         for x in (0.0, 1.0):
-            cons.append(sym(gamma_mu(m, S1, S2, R1, R2, Q, mu, x)) >> mg * np.eye(2))
+            cons.append(sym(gamma_mu(m, S1, S2, R1, R2, Q, x, mu=mu)) >> mg * np.eye(2))
         M = P + S_N(m, S1, S2)
         if opts.form == "printed":
             cons.append(sym(M) >> mg * np.eye(nZ))
@@ -384,7 +384,7 @@ class _Evaluator:
         status, cert = self.lmi.solve(tau0, x_unit, eps_lo)
         opts = self.opts
         if cert is None:
-            return {"status": status, "verdict": decide(status, {}, opts.margin),
+            return {"status": status, "verdict": decide(status, {}, tol=opts.margin),
                     "margins": {}, "eps_P": -math.inf, "eps_1": -math.inf, "X": math.inf,
                     "X_raw": math.inf, "cert": None, "tau0": tau0, "x_unit": x_unit}
         margins = verify_certificate(self.pm, cert, form=opts.form, sectors=opts.sectors,
@@ -393,7 +393,7 @@ class _Evaluator:
         chosen = eps["eps_P"] if opts.which_eps == "printed" else eps["eps_1"]
         slacks = dict(margins)
         slacks["eps"] = 1.0 if chosen > 0 else -1.0  # a bound needs eps > 0
-        verdict = decide(status, slacks, opts.margin)
+        verdict = decide(status, slacks, tol=opts.margin)
         raw = _bound_from_eps(cert.v_max, chosen)
         return {"status": status, "verdict": verdict, "margins": margins,
                 "eps_P": eps["eps_P"], "eps_1": eps["eps_1"],
@@ -401,7 +401,7 @@ class _Evaluator:
                 "cert": cert, "tau0": tau0, "x_unit": x_unit, "eps_solve": self.lmi.last_eps}
 
 
-def solve_practical(pm: PracticalMatrices, tau0: float,
+def solve_practical(pm: PracticalMatrices, tau0: float, *,
                     options: BoundOptions | None = None) -> tuple[dict[str, Any], Any]:
     """Step 4 of the paper's procedure at a fixed ``tau0``: maximise eps, then verify.
 

@@ -43,7 +43,7 @@ def _simulate(point: OperatingPoint, ic: str, *, t_end: float, params=None,
 
     save = SaveAt(profiles_every=profile_every)
     if ic == "large":  # X_inf + scale (X_energy - X_inf): far outside the attractor
-        e = ic_energy(params, point)
+        e = ic_energy(point, params=params)
         q = equilibrium(point, params=params)
         ic = InitialCondition(
             phi_x=lambda x: q.phi_x(x) + scale * (e.phi_x(x) - q.phi_x(x)),

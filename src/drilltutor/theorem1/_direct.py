@@ -69,13 +69,13 @@ class Theorem1Family:
         th0, th1, g00, g01, g10, g11, sn = [], [], [], [], [], [], []
         for j in range(_N_OTHER):
             S1, S2, R1, R2, Q = _other_values(j)
-            a = theta_mu(m, zero, S1, S2, R1, R2, Q, 0.0, form)
-            b = theta_mu(m, zero, S1, S2, R1, R2, Q, 1.0, form)
+            a = theta_mu(m, zero, S1, S2, R1, R2, Q, mu=0.0, form=form)
+            b = theta_mu(m, zero, S1, S2, R1, R2, Q, mu=1.0, form=form)
             th0.append(T[:, None] * a * T[None, :])
             th1.append(T[:, None] * (b - a) * T[None, :])
             for x, (l0, l1) in ((0.0, (g00, g01)), (1.0, (g10, g11))):
-                c0 = gamma_mu(m, S1, S2, R1, R2, Q, 0.0, x, form)
-                c1 = gamma_mu(m, S1, S2, R1, R2, Q, 1.0, x, form)
+                c0 = gamma_mu(m, S1, S2, R1, R2, Q, x, mu=0.0, form=form)
+                c1 = gamma_mu(m, S1, S2, R1, R2, Q, x, mu=1.0, form=form)
                 l0.append(c0)
                 l1.append(c1 - c0)
             sn.append(S_N(m, S1, S2))

@@ -151,7 +151,7 @@ def lyapunov_identity(
     S1, S2, R1, R2 = (float(v) for v in rng.uniform(0.5, 2.0, 4))
     Wx = np.array([W_matrix(S1, S2, R1, R2, xx) for xx in x])  # (n, 2, 2)
     Gx = np.array(
-        [gamma_mu(m, S1, S2, R1, R2, np.zeros((2, 2)), mu, xx, "rigorous") for xx in x]
+        [gamma_mu(m, S1, S2, R1, R2, np.zeros((2, 2)), xx, mu=mu, form="rigorous") for xx in x]
     )
     V = Z @ Pm @ Z + np.einsum("in,nij,jn,n->", chi, Wx, chi, w)
     Vdot = 2 * Z @ Pm @ Zt + 2 * np.einsum("in,nij,jn,n->", chi, Wx, chit, w)

@@ -241,8 +241,8 @@ class Theorem1LMI:
         th = self._theta_expression()
         SN = S_N(m, S1, S2)
         pps = self.P + SN
-        g0 = gamma_mu(m, S1, S2, R1, R2, self.Q, self.mu, 0.0, self.form)
-        g1 = gamma_mu(m, S1, S2, R1, R2, self.Q, self.mu, 1.0, self.form)
+        g0 = gamma_mu(m, S1, S2, R1, R2, self.Q, 0.0, mu=self.mu, form=self.form)
+        g1 = gamma_mu(m, S1, S2, R1, R2, self.Q, 1.0, mu=self.mu, form=self.form)
         I2 = np.eye(2)
         cons = [
             sym(th) << -self.t * np.eye(nxi),
@@ -303,10 +303,10 @@ class Theorem1LMI:
     def _scaled(self, P, S, R, Q, mu):
         m = self.m
         P = sym(P)
-        th = theta_mu(m, P, S[0], S[1], R[0], R[1], Q, mu, self.form)
+        th = theta_mu(m, P, S[0], S[1], R[0], R[1], Q, mu=mu, form=self.form)
         pps = P + S_N(m, S[0], S[1])
-        g0 = gamma_mu(m, S[0], S[1], R[0], R[1], Q, mu, 0.0, self.form)
-        g1 = gamma_mu(m, S[0], S[1], R[0], R[1], Q, mu, 1.0, self.form)
+        g0 = gamma_mu(m, S[0], S[1], R[0], R[1], Q, 0.0, mu=mu, form=self.form)
+        g1 = gamma_mu(m, S[0], S[1], R[0], R[1], Q, 1.0, mu=mu, form=self.form)
         Tz = self._T[: m.n_Z, : m.n_Z]
         return sym(self._T @ th @ self._T), sym(Tz @ pps @ Tz), g0, g1
 
@@ -378,7 +378,7 @@ class Theorem1LMI:
             margin_tol=tol, delay_robust=bool(delay_robust(Gains(kp=m.kp), params=self.params)),
         )
         if info.status != "optimal" or sol is None:
-            return StabilityCertificate(verdict=decide(info.status, {}, tol), margins={},
+            return StabilityCertificate(verdict=decide(info.status, {}, tol=tol), margins={},
                                         variables=None, **common)
         P_scaled, S, R, Q, t = sol
         Tz_inv = np.diag(1.0 / np.diag(self._T)[: m.n_Z])
@@ -388,7 +388,7 @@ class Theorem1LMI:
         slacks["theta"] = -margins["theta"]
         # R >= 0 is not strict (R = 0 is admissible): allow solver rounding only
         slacks["R"] = margins["R"] + 0.5 * tol + 1e-3 * tol
-        verdict = decide(info.status, slacks, tol, proven_infeasible=t <= -tol)
+        verdict = decide(info.status, slacks, tol=tol, proven_infeasible=t <= -tol)
         if verdict == "feasible" and t < tol:
             verdict = "inconclusive"  # the margin t is below the asked strictness
         return StabilityCertificate(

@@ -326,7 +326,7 @@ def printed_D_N(m: Theorem1Matrices, reading: str = "defTheo") -> NDArray[np.flo
     return np.vstack([m.J_N, c * M_pr])
 
 
-def theta_mu(m: Theorem1Matrices, P, S1, S2, R1, R2, Q, mu, form: str = DEFAULT_FORM):
+def theta_mu(m: Theorem1Matrices, P, S1, S2, R1, R2, Q, *, mu, form: str = DEFAULT_FORM):
     """``Theta_{N, mu}`` of Corollary 1 (Corollary 1).
 
     ``form="printed"`` is the paper's Eq. (21), ``Theta_N + 2 mu F^T (P + S_N) F``;
