@@ -45,7 +45,7 @@ def main() -> None:
     tab.add("lemma_matrices N=8 (numpy)",
             _timing.measure(lambda: numeric.lemma_matrices(8, 1.57, 0.27), k=9))
     tab.add("lemma_residual_along 401 x 401, N=8",
-            _timing.measure(lambda: verify.lemma_residual_along(xs, ts, chi, 8, 1.57, 0.27), k=3))
+            _timing.measure(lambda: verify.lemma_residual_along(8, xs, ts, chi, 1.57, 0.27), k=3))
     tab.emit()
 
 

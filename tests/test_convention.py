@@ -78,32 +78,9 @@ def violations(func, module: str = "") -> list[str]:
     return out
 
 
-#: public functions not yet moved to the convention (their module's building blocks and
-#: physics laws, the lumped model's helpers); remove an entry when its function is moved
-PENDING = {
-    "drilltutor.hopf.basin",
-    "drilltutor.legendre.numeric.project",
-    "drilltutor.legendre.symbolic.bessel_gap",
-    "drilltutor.legendre.symbolic.bessel_tail",
-    "drilltutor.legendre.symbolic.legendre_coefficients",
-    "drilltutor.legendre.verify.legendre_coefficients_numeric",
-    "drilltutor.legendre.verify.lemma_matrices_from",
-    "drilltutor.legendre.verify.lemma_residual_along",
-    "drilltutor.legendre.verify.random_state",
-    "drilltutor.lmi.gains",
-    "drilltutor.plots.analysis.critical_map_figure",
-    "drilltutor.plots.legendre.plot_lemma_convergence",
-    "drilltutor.plots.legendre.plot_projection",
-    "drilltutor.practical.xbound_order_data",
-    "drilltutor.sharp.run_method",
-    "drilltutor.spectrum.chain_abscissa",
-    "drilltutor.spectrum.chebyshev_eigenvalues",
-    "drilltutor.spectrum.delayed_abscissa",
-    "drilltutor.spectrum.delayed_chain_limit",
-    "drilltutor.spectrum.rhp_radius",
-    "drilltutor.theorem1.lyapunov_identity",
-    "drilltutor.theorem1.random_admissible_state",
-}
+#: public functions not yet moved to the convention: empty since issue 19 (every public
+#: function follows it); a function that cannot must be made private or justified here
+PENDING: set[str] = set()
 
 
 @pytest.mark.parametrize("module, name", _functions())

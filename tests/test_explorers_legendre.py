@@ -25,7 +25,7 @@ def test_default_frame_is_finite_and_matches_the_library(ex):
     assert mark_tr["y"][0] == pytest.approx(gaps[5], rel=1e-3)
     assert f"{gaps[5]:.3g}" in r.frame["summary"]
     # the projection is the library's sum of (2k+1) X_k L_k
-    X, _ = legendre_coefficients_numeric(TEST_FUNCTIONS["step"], 5)
+    X, _ = legendre_coefficients_numeric(5, TEST_FUNCTIONS["step"])
     xs = np.asarray(proj_tr["x"], float)
     k = np.arange(6)
     want = ((2 * k + 1) * X) @ shifted_legendre_all(5, xs)

@@ -70,7 +70,7 @@ def test_critical_map_small_grid(crit):
 
 
 def test_basin_small(crit):
-    b = hopf.basin(1e-3, 10.0, [0.8 * crit.omega0_critical, 1.6 * crit.omega0_critical],
+    b = hopf.basin(Gains(1e-3, 10.0), [0.8 * crit.omega0_critical, 1.6 * crit.omega0_critical],
                    [0.01, 0.05], t_end=60.0, cells=40)
     assert b.converged.shape == (2, 2)
     assert np.all(b.initial_norm[:, 1] > b.initial_norm[:, 0]) and np.all(b.initial_norm > 0)
@@ -86,6 +86,6 @@ def test_bad_input():
     with pytest.raises(ValueError, match="kp"):
         hopf.critical_omega0(Gains(-1.0, 10.0))
     with pytest.raises(ValueError, match="omega0s"):
-        hopf.basin(1e-3, 10.0, [-1.0], [0.1])
+        hopf.basin(Gains(1e-3, 10.0), [-1.0], [0.1])
     with pytest.raises(ValueError, match="cells"):
         hopf.critical_map(np.zeros(200), np.ones(200), progress=False)

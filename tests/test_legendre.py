@@ -142,9 +142,9 @@ def _random_poly(rng, degree):
 def test_bessel_gap_equals_tail_for_polynomials(seed):
     rng = np.random.default_rng(seed)
     f = _random_poly(rng, 6)
-    gaps = [symbolic.bessel_gap(f, N) for N in range(8)]
+    gaps = [symbolic.bessel_gap(N, f) for N in range(8)]
     for N, gap in enumerate(gaps):
-        assert gap == symbolic.bessel_tail(f, N)
+        assert gap == symbolic.bessel_tail(N, f)
         assert gap >= 0
     assert all(gaps[i + 1] <= gaps[i] for i in range(7))
     assert gaps[6] == 0 and gaps[7] == 0  # Legendre series of a degree-6 polynomial stops
@@ -152,18 +152,18 @@ def test_bessel_gap_equals_tail_for_polynomials(seed):
 
 def test_bessel_gap_known_value_and_vector_form():
     # f = x: int x^2 = 1/3, X_0 = 1/2 -> gap(0) = 1/3 - 1/4 = 1/12
-    assert symbolic.bessel_gap(x, 0) == sympy.Rational(1, 12)
+    assert symbolic.bessel_gap(0, x) == sympy.Rational(1, 12)
     f = sympy.Matrix([x, x**2])
     R = sympy.Matrix([[2, 1], [1, 3]])
-    gap = symbolic.bessel_gap(f, 1, R=R)
+    gap = symbolic.bessel_gap(1, f, R)
     manual = sum(
         R[i, j]
         * (
             symbolic._inner(f[i], f[j])
             - sum(
                 (2 * k + 1)
-                * symbolic.legendre_coefficients(f[i], 1)[k]
-                * symbolic.legendre_coefficients(f[j], 1)[k]
+                * symbolic.legendre_coefficients(1, f[i])[k]
+                * symbolic.legendre_coefficients(1, f[j])[k]
                 for k in range(2)
             )
         )
@@ -174,7 +174,7 @@ def test_bessel_gap_known_value_and_vector_form():
 
 
 def test_bessel_gap_exp_is_positive_and_matches_numeric():
-    gaps = [symbolic.bessel_gap(sympy.exp(x), N) for N in range(3)]
+    gaps = [symbolic.bessel_gap(N, sympy.exp(x)) for N in range(3)]
     vals = [float(g) for g in gaps]
     assert all(v > 0 for v in vals) and vals[0] > vals[1] > vals[2]
     num = verify.bessel_gaps(verify.TEST_FUNCTIONS["exp"], 2)
@@ -183,7 +183,7 @@ def test_bessel_gap_exp_is_positive_and_matches_numeric():
 
 def test_bessel_tail_rejects_non_polynomial():
     with pytest.raises(TypeError, match="polynomial"):
-        symbolic.bessel_tail(sympy.exp(x), 2)
+        symbolic.bessel_tail(2, sympy.exp(x))
 
 
 # --------------------------------------------------------------------------- verify (a)
@@ -196,7 +196,7 @@ def test_lemma_from_pde_holds_to_1e12(N, source):
 
 
 def test_random_state_meets_boundary_conditions():
-    s = verify.random_state(1.5, 0.27, 0.4, 2.0, rng=5)
+    s = verify._random_state(1.5, 0.27, 0.4, 2.0, rng=5)
     r0, r1 = s.boundary_residual()
     assert abs(r0) < 1e-13 and abs(r1) < 1e-13
     # chi(0) agrees with the boundary relation used by G_N of eq:defTheo
@@ -229,7 +229,7 @@ def test_bessel_random_steps_and_fourier(seed):
 def test_step_function_exact_coefficients():
     # f = 1 on [1/2, 1), 0 before: X_0 = 1/2, X_1 = int_{1/2}^1 (2x - 1) = 1/4, X_2 = 0
     f = verify.step_function([0.5], [0.0, 1.0])
-    X, norm2 = verify.legendre_coefficients_numeric(f, 3)
+    X, norm2 = verify.legendre_coefficients_numeric(3, f)
     np.testing.assert_allclose(X[:3], [0.5, 0.25, 0.0], atol=1e-15)
     assert math.isclose(norm2, 0.5)
 
@@ -244,7 +244,7 @@ def test_bessel_step_gap_decays_like_1_over_N():
 
 def test_numeric_gap_matches_symbolic_for_x_cubed():
     num = verify.bessel_gaps(verify.TEST_FUNCTIONS["x^3"], 4)
-    exact = [float(symbolic.bessel_gap(x**3, N)) for N in range(5)]
+    exact = [float(symbolic.bessel_gap(N, x**3)) for N in range(5)]
     np.testing.assert_allclose(num, exact, atol=1e-15)
 
 
@@ -286,7 +286,7 @@ def test_lemma_residual_along_converges_on_exact_solution(gamma_t):
         xs = np.linspace(0.0, 1.0, n)
         ts = np.linspace(0.0, 0.6, n)
         chi = verify.modal_solution(xs, ts, c, gamma_t)
-        rel.append(verify.lemma_residual_along(xs, ts, chi, N, c, gamma_t).relative)
+        rel.append(verify.lemma_residual_along(N, xs, ts, chi, c, gamma_t).relative)
     assert rel[-1] < 1e-4
     assert rel[0] / rel[1] > 3.5 and rel[1] / rel[2] > 3.5  # second order in dt
 
@@ -296,9 +296,9 @@ def test_lemma_residual_along_detects_printed_matrices():
     xs = np.linspace(0.0, 1.0, 121)
     ts = np.linspace(0.0, 0.5, 121)
     chi = verify.modal_solution(xs, ts, c, g)
-    good = verify.lemma_residual_along(xs, ts, chi, N, c, g).relative
-    bad = verify.lemma_residual_along(xs, ts, chi, N, c, g, source="defTheo").relative
-    bad_app = verify.lemma_residual_along(xs, ts, chi, N, c, g, source="appendix").relative
+    good = verify.lemma_residual_along(N, xs, ts, chi, c, g).relative
+    bad = verify.lemma_residual_along(N, xs, ts, chi, c, g, source="defTheo").relative
+    bad_app = verify.lemma_residual_along(N, xs, ts, chi, c, g, source="appendix").relative
     assert good < 1e-4 and bad > 0.1 and bad_app > 0.1
 
 
@@ -307,11 +307,10 @@ def test_lemma_residual_along_explicit_boundaries_and_interior_grid():
     xs = np.linspace(0.0, 1.0, 201)
     ts = np.linspace(0.0, 0.4, 161)
     chi = verify.modal_solution(xs, ts, c, g)
-    full = verify.lemma_residual_along(xs, ts, chi, N, c, g, quadrature="trapezoid")
+    full = verify.lemma_residual_along(N, xs, ts, chi, c, g, quadrature="trapezoid")
     # same data, boundary values passed explicitly
-    expl = verify.lemma_residual_along(
-        xs, ts, chi, N, c, g, chi0=chi[:, 0], chi1=chi[:, -1], quadrature="trapezoid"
-    )
+    expl = verify.lemma_residual_along(N, xs, ts, chi, c, g, chi0=chi[:, 0], chi1=chi[:, -1],
+                                       quadrature="trapezoid")
     np.testing.assert_allclose(full.residual, expl.residual)
     assert full.relative < 1e-3
 
@@ -325,7 +324,7 @@ def test_lemma_residual_along_explicit_boundaries_and_interior_grid():
         symbolic.symbolic_gram,
         symbolic.symbolic_lemma_matrices,
         symbolic.printed_lemma_matrices,
-        lambda N: symbolic.bessel_gap(x, N),
+        lambda N: symbolic.bessel_gap(N, x),
         lambda N: verify.lemma_residual_pde(N, 1.0, 0.1),
     ],
 )
@@ -358,9 +357,9 @@ def test_bad_c_and_gamma_verify(bad):
     ts = np.linspace(0, 1, 4)
     chi = np.zeros((4, 5, 2))
     with pytest.raises(ValueError, match="c must be finite"):
-        verify.lemma_residual_along(xs, ts, chi, 1, bad, 0.1)
+        verify.lemma_residual_along(1, xs, ts, chi, bad, 0.1)
     with pytest.raises(ValueError, match="gamma_t must be finite"):
-        verify.lemma_residual_along(xs, ts, chi, 1, 1.0, bad)
+        verify.lemma_residual_along(1, xs, ts, chi, 1.0, bad)
     with pytest.raises(ValueError, match="gamma_t must be finite"):
         verify.modal_solution(xs, ts, 1.0, bad)
 
@@ -371,34 +370,33 @@ def test_bad_types_and_ranges():
     with pytest.raises(ValueError, match="gamma_t must be >= 0"):
         symbolic.symbolic_lemma_matrices(1, gamma_t=-0.5)
     with pytest.raises(ValueError, match="gamma_t must be >= 0"):
-        verify.lemma_matrices_from("numeric", 1, 1.0, -1.0)
+        verify.lemma_matrices_from(1, "numeric", 1.0, -1.0)
     with pytest.raises(ValueError, match="method"):
         symbolic.symbolic_lemma_matrices(1, method="magic")
     with pytest.raises(ValueError, match="reading"):
         symbolic.printed_lemma_matrices(1, reading="other")
     with pytest.raises(ValueError, match="source"):
-        verify.lemma_matrices_from("paper", 1, 1.0, 0.1)
+        verify.lemma_matrices_from(1, "paper", 1.0, 0.1)
     with pytest.raises(ValueError, match="f must depend on x only"):
-        symbolic.bessel_gap(x * sympy.Symbol("y"), 1)
+        symbolic.bessel_gap(1, x * sympy.Symbol("y"))
 
 
 def test_lemma_residual_along_shape_errors():
     xs = np.linspace(0, 1, 5)
     ts = np.linspace(0, 1, 4)
     with pytest.raises(ValueError, match="chi must have shape"):
-        verify.lemma_residual_along(xs, ts, np.zeros((4, 5)), 1, 1.0, 0.1)
+        verify.lemma_residual_along(1, xs, ts, np.zeros((4, 5)), 1.0, 0.1)
     with pytest.raises(ValueError, match="times"):
-        verify.lemma_residual_along(xs, ts[::-1], np.zeros((4, 5, 2)), 1, 1.0, 0.1)
+        verify.lemma_residual_along(1, xs, ts[::-1], np.zeros((4, 5, 2)), 1.0, 0.1)
     with pytest.raises(ValueError, match="x must start at 0"):
-        verify.lemma_residual_along(xs * 0.5 + 0.1, ts, np.zeros((4, 5, 2)), 1, 1.0, 0.1)
+        verify.lemma_residual_along(1, xs * 0.5 + 0.1, ts, np.zeros((4, 5, 2)), 1.0, 0.1)
     with pytest.raises(ValueError, match="chi0"):
-        verify.lemma_residual_along(
-            xs, ts, np.zeros((4, 5, 2)), 1, 1.0, 0.1, chi0=np.zeros(4), chi1=np.zeros((4, 2))
-        )
+        verify.lemma_residual_along(1, xs, ts, np.zeros((4, 5, 2)), 1.0, 0.1, chi0=np.zeros(4),
+                                    chi1=np.zeros((4, 2)))
     bad = np.zeros((4, 5, 2))
     bad[1, 2, 0] = np.nan
     with pytest.raises(ValueError, match="finite"):
-        verify.lemma_residual_along(xs, ts, bad, 1, 1.0, 0.1)
+        verify.lemma_residual_along(1, xs, ts, bad, 1.0, 0.1)
 
 
 def test_lemma_residual_along_nonuniform_grid():
@@ -406,5 +404,5 @@ def test_lemma_residual_along_nonuniform_grid():
     xs = 0.5 - 0.5 * np.cos(np.linspace(0.0, np.pi, 201))  # clustered at the ends
     ts = np.linspace(0.0, 0.4, 161)
     chi = verify.modal_solution(xs, ts, c, g)
-    assert verify.lemma_residual_along(xs, ts, chi, N, c, g).relative < 1e-4
-    assert verify.lemma_residual_along(xs, ts, chi, N, c, g, source="defTheo").relative > 0.05
+    assert verify.lemma_residual_along(N, xs, ts, chi, c, g).relative < 1e-4
+    assert verify.lemma_residual_along(N, xs, ts, chi, c, g, source="defTheo").relative > 0.05

@@ -158,7 +158,7 @@ def test_critical_speed_figure_default_sweep_and_gaps(critical):
 
 def test_critical_map_figure():
     cm = hopf.critical_map([5e-4, 1e-3], [5.0, 10.0], progress=False)
-    fig = pa.critical_map_figure(cm, point=(1e-3, 10.0))
+    fig = pa.critical_map_figure(cm, marker=(1e-3, 10.0))
     _check_style(fig)
     assert len(_colourbars(fig)) == 1
     assert "rad/s" in _colourbars(fig)[0].get_ylabel()
@@ -178,7 +178,7 @@ def test_critical_map_figure():
 
 
 def test_basin_figure_from_short_runs():
-    b = hopf.basin(1e-3, 10.0, [6.0, 12.0], [0.1, 1.0], t_end=10.0, cells=16)
+    b = hopf.basin(Gains(1e-3, 10.0), [6.0, 12.0], [0.1, 1.0], t_end=10.0, cells=16)
     assert b.converged.shape == (2, 2) and np.isfinite(b.initial_norm).all()
     fig = pa.basin_figure(b, bound_H=177.6, attractor_H=19.1)
     _check_style(fig)
@@ -193,7 +193,7 @@ def test_basin_figure_from_short_runs():
 
 
 def test_basin_figure_bound_only_where_computed():
-    b = hopf.basin(1e-3, 10.0, [4.0, 6.0, 12.0], [0.1], t_end=10.0, cells=16)
+    b = hopf.basin(Gains(1e-3, 10.0), [4.0, 6.0, 12.0], [0.1], t_end=10.0, cells=16)
     fig = pa.basin_figure(b, bound_H={6.0: 170.0, 12.0: 150.0, 4.0: math.inf})
     ln = [ln for ln in fig.axes[0].get_lines() if "certified bound" in ln.get_label()]
     assert len(ln) == 1  # one curve through the computed set points, no line across

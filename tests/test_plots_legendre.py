@@ -28,7 +28,7 @@ def test_family_has_one_curve_per_polynomial():
 
 @pytest.mark.parametrize("name", list(TEST_FUNCTIONS))
 def test_projection_figure_is_finite_for_every_test_function(name):
-    fig = pl.plot_projection(name, N=30, N_max=40)
+    fig = pl.plot_projection(30, name, N_max=40)
     assert len(fig.axes) == 2 and _finite(fig)
     # the gap curve never goes below the drawn rounding floor (log scale stays valid)
     gap_line = fig.axes[1].get_lines()[0]
@@ -36,7 +36,7 @@ def test_projection_figure_is_finite_for_every_test_function(name):
 
 
 def test_projection_converges_for_smooth_function():
-    fig = pl.plot_projection("exp", N=12)
+    fig = pl.plot_projection(12, "exp")
     xs, f = fig.axes[0].get_lines()[0].get_data()
     _, proj = fig.axes[0].get_lines()[1].get_data()
     assert np.max(np.abs(f - proj)) < 1e-10
@@ -44,11 +44,11 @@ def test_projection_converges_for_smooth_function():
 
 def test_projection_bad_input():
     with pytest.raises(ValueError, match="name"):
-        pl.plot_projection("sine", 3)
+        pl.plot_projection(3, "sine")
     with pytest.raises(ValueError, match="N must be <= N_max"):
-        pl.plot_projection("step", 50, N_max=40)
+        pl.plot_projection(50, "step", N_max=40)
     with pytest.raises(ValueError, match=">= 0"):
-        pl.plot_projection("step", -1)
+        pl.plot_projection(-1, "step")
 
 
 def test_lemma_figures_show_derived_below_printed():

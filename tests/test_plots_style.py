@@ -39,7 +39,7 @@ def _figures():
         "lumped": lambda: models.lumped_figure(
             simulate_lumped(OperatingPoint(5.0), t_end=3.0, n_out=200)),
         "family": lambda: legendre.plot_legendre_family(4),
-        "projection": lambda: legendre.plot_projection("step", 3, 10),
+        "projection": lambda: legendre.plot_projection(3, "step", N_max=10),
         "hierarchy": lambda: theorem1.hierarchy_figure(
             [0, 1, 2], {"rigorous": [1e-3, 4e-3, 7e-3]}, mu_max=7.7e-3, paper={1: 4e-3}),
         "energy": lambda: theorem1.energy_figure(t, np.exp(-0.1 * t), {"mu": 0.05}),

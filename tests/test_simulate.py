@@ -517,13 +517,13 @@ def test_lemma_chi_k_along_trajectory():
             profile_every=1,
         )
         x, times, chi = r.profiles()
-        res = lemma_residual_along(x, times[2:-2], chi[2:-2], 3, P.c, P.gamma_t)
+        res = lemma_residual_along(3, x, times[2:-2], chi[2:-2], P.c, P.gamma_t)
         rel.append(res.relative)
     # tolerance 1e-2 at 160 cells, and shrinking with the grid (the data carry kinks,
     # so the finite-difference check converges at first order here)
     assert rel[1] < 1e-2 and rel[0] / rel[1] > 1.6, rel
     for source in ("defTheo", "appendix"):  # the printed matrices fail by O(1)
-        bad = lemma_residual_along(x, times[2:-2], chi[2:-2], 3, P.c, P.gamma_t, source=source)
+        bad = lemma_residual_along(3, x, times[2:-2], chi[2:-2], P.c, P.gamma_t, source=source)
         assert bad.relative > 0.1, (source, bad.relative)
 
 

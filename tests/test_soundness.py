@@ -84,7 +84,7 @@ PT5 = OperatingPoint(omega0=5.0)
 @pytest.mark.parametrize("method", ["modes", "shifted", "lure", "slope", "nested"])
 def test_shape_methods_refuse_an_increasing_friction_law(method):
     with pytest.raises(AssumptionError, match="mu_sb >= mu_cb") as e:
-        sharp.run_method(method, 3, PT5, params=INCREASING)
+        sharp.run_method(3, PT5, method, params=INCREASING)
     assert isinstance(e.value, DrilltutorError) and "\n" not in str(e.value)
     assert "'stick'" in str(e.value)
 

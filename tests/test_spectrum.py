@@ -41,7 +41,7 @@ def test_roots_are_roots_and_count_matches():
 
 def test_chebyshev_agrees_with_characteristic_roots():
     r = sp.rightmost_roots(Gains(1e-3, 10.0), params=P0, im_max=25.0)
-    ev = sp.chebyshev_eigenvalues(P0, 1e-3, 10.0, n=60)
+    ev = sp.chebyshev_eigenvalues(Gains(1e-3, 10.0), 60, params=P0)
     ev = ev[np.abs(ev.imag) < 25.0]
     for root in r.roots:
         assert np.min(np.abs(ev - root)) < 1e-6 * max(1.0, abs(root))
@@ -71,9 +71,11 @@ def test_unstable_for_negative_ki():
 
 def test_delay_destabilises_only_beyond_bound_undamped():
     g = kp_delay_bound(params=PU)
-    assert sp.delayed_chain_limit(PU, 0.5 * g) < 0 < sp.delayed_chain_limit(PU, 2.5 * g)
-    a_lo, _ = sp.delayed_abscissa(PU, 0.5 * g, 10.0, 0.01, delay_on="proportional")
-    a_hi, root = sp.delayed_abscissa(PU, 2.5 * g, 10.0, 0.01, delay_on="proportional")
+    assert sp.delayed_chain_limit(Gains(kp=0.5 * g),
+                                  params=PU) < 0 < sp.delayed_chain_limit(Gains(kp=2.5 * g),
+                                                                          params=PU)
+    a_lo, _ = sp.delayed_abscissa(Gains(0.5 * g, 10.0), 0.01, params=PU, delay_on="proportional")
+    a_hi, root = sp.delayed_abscissa(Gains(2.5 * g, 10.0), 0.01, params=PU, delay_on="proportional")
     assert a_lo < 0 < a_hi
     assert abs(root.imag * 0.01 - math.pi) < 0.3  # e^{-s h} ~ -1 on the unstable chain
 
@@ -90,7 +92,7 @@ def test_bad_input():
     with pytest.raises(ValueError, match="delay"):
         sp.characteristic_function(Gains(1e-3, 1.0), 1.0, params=P0, delay=-1.0)
     with pytest.raises(ValueError, match="n must"):
-        sp.chebyshev_eigenvalues(P0, 1e-3, 1.0, n=2)
+        sp.chebyshev_eigenvalues(Gains(1e-3, 1.0), 2, params=P0)
     with pytest.raises(ValueError, match="re_min"):
         sp.rightmost_roots(Gains(1e-3, 1.0), params=P0, re_min=1.0, re_max=0.0)
     with pytest.raises(ValueError, match="delay_on"):
@@ -135,7 +137,7 @@ def test_no_root_beyond_the_modulus_bound():
 @pytest.mark.parametrize("kp, ki", [(5.0, 10.0), (5.0, -1.0), (0.0, 0.5), (1e-3, 300.0)])
 def test_verdict_agrees_with_chebyshev_for_large_and_negative_gains(kp, ki):
     v = sp.spectral_verdict(Gains(kp, ki), params=P0)
-    ev = sp.chebyshev_eigenvalues(P0, kp, ki, n=60)
+    ev = sp.chebyshev_eigenvalues(Gains(kp, ki), 60, params=P0)
     ev = ev[np.abs(ev) < 20.0]
     assert v.stable == bool(np.max(ev.real) < 0)
     assert np.min(np.abs(ev - v.rightmost)) < 1e-5 * max(1.0, abs(v.rightmost))
@@ -143,7 +145,7 @@ def test_verdict_agrees_with_chebyshev_for_large_and_negative_gains(kp, ki):
 
 def test_friction_slope_destabilises_like_chebyshev():
     v = sp.spectral_verdict(Gains(1e-3, 10.0), params=P0, friction_slope=-45.4)
-    ev = sp.chebyshev_eigenvalues(P0, 1e-3, 10.0, n=60, friction_slope=-45.4)
+    ev = sp.chebyshev_eigenvalues(Gains(1e-3, 10.0), 60, params=P0, friction_slope=-45.4)
     assert not v.stable and v.count == 2  # one complex pair
     assert np.min(np.abs(ev - v.rightmost)) < 1e-6
 
@@ -161,7 +163,7 @@ def test_verdict_bad_input():
     with pytest.raises(TypeError, match="friction_slope"):
         sp.spectral_verdict(Gains(1e-3, 1.0), params=P0, friction_slope=1j)
     with pytest.raises(ValueError, match="sigma"):
-        sp.rhp_radius(P0, 1e-3, 1.0, sigma=-1.0)
+        sp.rhp_radius(Gains(1e-3, 1.0), params=P0, sigma=-1.0)
 
 
 @settings(max_examples=12, deadline=None, derandomize=True)
@@ -171,7 +173,7 @@ def test_property_verdict_agrees_with_chebyshev(kp, ki, slope):
     """Any gains and friction slope: the proved verdict and the rightmost root agree with the
     eigenvalues of an independent discretisation of the PDE (low modes)."""
     v = sp.spectral_verdict(Gains(kp, ki), params=P0, friction_slope=slope)
-    ev = sp.chebyshev_eigenvalues(P0, kp, ki, n=48, friction_slope=slope)
+    ev = sp.chebyshev_eigenvalues(Gains(kp, ki), 48, params=P0, friction_slope=slope)
     ev = ev[np.abs(ev) < 30.0]
     assert abs(v.rightmost) < 30.0
     assert np.min(np.abs(ev - v.rightmost)) < 1e-4 * max(1.0, abs(v.rightmost))

@@ -77,7 +77,7 @@ def test_methods_stick_row_solved_again_gives_the_stored_row():
     assert mt.N == 5 and mt.point == PAPER_POINT
     assert mt.simulation is not None and mt.attractor == mt.simulation.worst
     row = mt.rows[0]
-    again = run_method("stick", 5, PAPER_POINT)
+    again = run_method(5, PAPER_POINT, "stick")
     assert again.verdict == row.verdict
     assert math.isclose(again.bound_H, row.bound_H, rel_tol=RTOL)
     assert math.isclose(row.ratio, row.bound_H / mt.attractor, rel_tol=1e-12)

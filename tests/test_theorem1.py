@@ -10,6 +10,7 @@ import pytest
 
 from drilltutor import Gains, PhysicalParameters, mu_max, normalize
 from drilltutor import theorem1 as t1
+from drilltutor.theorem1._identity import _random_admissible_state
 
 P0 = normalize()
 
@@ -19,7 +20,7 @@ P0 = normalize()
 @pytest.mark.parametrize("seed", [0, 1])
 def test_identity_derived_matrices(N, mu, seed):
     """dV/dt + 2 mu V from the PDE equals the matrix expression (eq:VNdotLinear, exact)."""
-    chk = t1.lyapunov_identity(P0, 1e-3, 10.0, N, mu=mu, seed=seed)
+    chk = t1.lyapunov_identity(N, Gains(1e-3, 10.0), params=P0, mu=mu, seed=seed)
     assert chk.rel_error < 1e-12
     assert chk.dZ_error < 1e-12
 
@@ -27,7 +28,7 @@ def test_identity_derived_matrices(N, mu, seed):
 def test_identity_other_parameters():
     """Identity with strong damping, larger gains and the consistent convention."""
     p = normalize(PhysicalParameters(gamma_t=2.0, g=5e4), convention="consistent")
-    chk = t1.lyapunov_identity(p, 0.3, -4.0, 3, mu=0.1, degree=9, seed=5)
+    chk = t1.lyapunov_identity(3, Gains(0.3, -4.0), params=p, mu=0.1, degree=9, seed=5)
     assert chk.rel_error < 1e-12
 
 
@@ -35,7 +36,7 @@ def test_identity_other_parameters():
 def test_identity_printed_D_fails(reading):
     """The printed D_N (c M_N, -gamma_t/2; ell as in eq:defTheo or the Appendix) is wrong."""
     m = t1.build_matrices(3, Gains(1e-3, 10.0), params=P0)
-    chk = t1.lyapunov_identity(P0, 1e-3, 10.0, 3, D=t1.printed_D_N(m, reading))
+    chk = t1.lyapunov_identity(3, Gains(1e-3, 10.0), params=P0, D=t1.printed_D_N(m, reading))
     assert chk.rel_error > 1e-3
     assert chk.dZ_error > 1e-3
     with pytest.raises(ValueError, match="reading"):
@@ -108,7 +109,7 @@ def test_rigorous_certificate_implies_decay_inequality():
     m = lmi.m
     rng = np.random.default_rng(3)
     for _ in range(5):
-        p, q, z1, z2 = t1.random_admissible_state(P0, m.kp, m.ki, 8, rng)
+        p, q, z1, z2 = _random_admissible_state(P0, m.kp, m.ki, 8, rng)
         val = _vdot_plus(P0, m, cert, mu, p, q, z1, z2)
         assert val < 0
 

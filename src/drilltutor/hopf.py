@@ -330,8 +330,7 @@ def _simulate_runs(p, omega0, kp, ki, ic, amplitude, t_end, cells):
 
 
 def basin(
-    kp: float,
-    ki: float,
+    gains: Gains | OperatingPoint | None,
     omega0s: Sequence[float],
     amplitudes: Sequence[float],
     *,
@@ -344,8 +343,9 @@ def basin(
 
     Parameters
     ----------
-    kp, ki
-        PI gains.
+    gains
+        PI gains: :class:`~drilltutor.Gains` or an :class:`~drilltutor.OperatingPoint` (its
+        gains; its ``omega0`` is ignored, the speeds are ``omega0s``); ``None``: the paper's.
     omega0s, amplitudes
         Reference speeds [rad/s] (``> 0``) and amplitudes ``A`` of the perturbed initial
         condition of the paper's Fig. 7 (``phi^0 = (1 + A sin x) int phi_x^inf``).
@@ -362,7 +362,7 @@ def basin(
     Basin
     """
     p = as_normalized(params)
-    kp, ki = _v.nonnegative("kp", kp), _v.finite("ki", ki)
+    kp, ki = as_gains(gains)
     om = _v.real_array("omega0s", omega0s).ravel()
     amp = _v.real_array("amplitudes", amplitudes).ravel()
     if om.size == 0 or amp.size == 0 or om.size * amp.size > 2000 or np.any(om <= 0):

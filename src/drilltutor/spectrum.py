@@ -164,21 +164,25 @@ def _characteristic_function(params, kp, ki, s, *, delay=0.0, gamma_t=None, dela
     return p.alpha1 * (lam2 * Sh + kappa * C) + s * (s + beta) * (C + kappa * Sh)
 
 
-def chain_abscissa(params: NormalizedParameters | None, kp: float) -> float:
+def chain_abscissa(
+    gains: Gains | OperatingPoint | None = None, *, params: NormalizedParameters | None = None
+) -> float:
     """Asymptote ``-mu_max - gamma_t / 2`` of the high-frequency root chain (no delay).
 
     Parameters
     ----------
+    gains
+        PI gains: :class:`~drilltutor.Gains` or an :class:`~drilltutor.OperatingPoint` (its
+        gains; only ``kp`` enters); ``None``: the paper's.
     params : NormalizedParameters or None
         Normalised parameters (``None``: the paper's Table III).
-    kp : float
-        Proportional gain.
 
     Returns
     -------
     float
         ``-mu_max(kp) - gamma_t / 2`` (the paper's Eq. (23)).
     """
+    kp = as_gains(gains).kp
     return -mu_max(Gains(kp=kp), params=as_normalized(params)) - 0.5 * as_normalized(params).gamma_t
 
 
@@ -290,16 +294,15 @@ def rightmost_roots(
         if roots.size == count:
             break
         spu *= 2
-    chain = chain_abscissa(p, kp)
+    chain = chain_abscissa(Gains(kp=kp), params=p)
     top = float(np.max(roots.real)) if roots.size else -math.inf
     return SpectrumResult(kp, ki, roots, count, box, chain, -max(top, chain))
 
 
 def rhp_radius(
-    params: NormalizedParameters | None,
-    kp: float,
-    ki: float,
+    gains: Gains | OperatingPoint | None = None,
     *,
+    params: NormalizedParameters | None = None,
     sigma: float = 0.0,
     friction_slope: float = 0.0,
 ) -> float:
@@ -310,7 +313,7 @@ def rhp_radius(
 
     Parameters
     ----------
-    params, kp, ki, friction_slope
+    gains, params, friction_slope
         As in :func:`characteristic_function`.
     sigma
         Left edge of the region; must lie right of the chain ``-mu_max - gamma_t / 2``.
@@ -320,6 +323,7 @@ def rhp_radius(
     float
         The radius ``R``.
     """
+    kp, ki = as_gains(gains)
     p = as_normalized(params)
     kp, ki = check_gains(kp, ki)
     sig = _v.finite("sigma", sigma)
@@ -328,7 +332,7 @@ def rhp_radius(
     c, gam, a = p.c, p.gamma_t, p.c * (p.g + kp)
     if (1 + a) <= math.exp(-2 * (sig + gam / 2) / c) * abs(1 - a):
         raise ParameterError(f"sigma must lie right of the root chain at "
-                             f"{chain_abscissa(p, kp):.6g}, got {sig:g}")
+                             f"{chain_abscissa(Gains(kp=kp), params=p):.6g}, got {sig:g}")
 
     def ok(rho: float) -> bool:
         Q = math.exp(min(700.0, -2.0 * (sig + gam / 2 - gam**2 / (2 * rho)) / c))
@@ -420,9 +424,9 @@ def spectral_verdict(
     """
     p, (kp, ki) = as_normalized(params), check_gains(*as_gains(gains))
     slope = _v.in_range("friction_slope", friction_slope, -_v.SLOPE_MAX, _v.SLOPE_MAX)
-    chain = chain_abscissa(p, kp)
+    chain = chain_abscissa(Gains(kp=kp), params=p)
     sigma = -min(0.01, 0.25 * -chain) if math.isfinite(chain) else -0.01
-    R = rhp_radius(p, kp, ki, sigma=sigma, friction_slope=slope)
+    R = rhp_radius(Gains(kp, ki), params=p, sigma=sigma, friction_slope=slope)
     if R > 2e5:  # the contour grows like |ki|: ~1 s per 3e4 of radius on this machine class
         raise ResourceLimitError(f"spectral verdict: contour radius {R:.3g} > 2e5 (|ki| = "
                                  f"{abs(ki):g} too large; the limit is about |ki| <= 7000)")
@@ -485,8 +489,8 @@ def true_decay_rate(
 
 
 def chebyshev_eigenvalues(
-    params: NormalizedParameters | None, kp: float, ki: float, n: int = 60,
-    *, friction_slope: float = 0.0,
+    gains: Gains | OperatingPoint | None = None, n: int = 60,
+    *, params: NormalizedParameters | None = None, friction_slope: float = 0.0,
 ) -> NDArray[np.complex128]:
     """Eigenvalues of a Chebyshev collocation of the paper's Eq. (10) (second method).
 
@@ -500,16 +504,19 @@ def chebyshev_eigenvalues(
 
     Parameters
     ----------
-    params, kp, ki, friction_slope
+    gains
         As in :func:`characteristic_function`.
     n : int
         Chebyshev degree (``>= 4``).
+    params, friction_slope
+        As in :func:`characteristic_function`.
 
     Returns
     -------
     numpy.ndarray
         The finite eigenvalues, by decreasing real part.
     """
+    kp, ki = as_gains(gains)
     import scipy.linalg
 
     p = as_normalized(params)
@@ -552,11 +559,10 @@ def chebyshev_eigenvalues(
 
 
 def delayed_abscissa(
-    params: NormalizedParameters | None,
-    kp: float,
-    ki: float,
+    gains: Gains | OperatingPoint | None,
     delay: float,
     *,
+    params: NormalizedParameters | None = None,
     gamma_t: float | None = None,
     delay_on: str = "both",
     im_low: float = 60.0,
@@ -571,11 +577,11 @@ def delayed_abscissa(
 
     Parameters
     ----------
-    params, kp, ki
+    gains
         As in :func:`characteristic_function`.
     delay : float
         Controller delay ``h > 0`` [s].
-    gamma_t, delay_on
+    params, gamma_t, delay_on
         As in :func:`characteristic_function`.
     im_low, re_min, re_max : float
         The low-frequency box ``[re_min, re_max] x [0, im_low]`` (also the real range of the band).
@@ -585,6 +591,7 @@ def delayed_abscissa(
     max_re, root : float, complex
         The largest real part found and its root (``-inf`` and NaN when none is found).
     """
+    kp, ki = as_gains(gains)
     p = as_normalized(params)
     h = _v.finite("delay", delay)
     if h <= 0:
@@ -603,7 +610,8 @@ def delayed_abscissa(
 
 
 def delayed_chain_limit(
-    params: NormalizedParameters | None, kp: float, *, gamma_t: float | None = None
+    gains: Gains | OperatingPoint | None = None, *, params: NormalizedParameters | None = None,
+    gamma_t: float | None = None,
 ) -> float:
     """Limit ``h -> 0+`` of the abscissa of the neutral chain under a delayed ``kp``.
 
@@ -613,10 +621,12 @@ def delayed_chain_limit(
 
     Parameters
     ----------
+    gains
+        PI gains: :class:`~drilltutor.Gains` or an :class:`~drilltutor.OperatingPoint` (its
+        gains; only ``kp``, the delayed channel, enters); ``None``:
+        the paper's.
     params : NormalizedParameters or None
         Normalised parameters (``None``: the paper's Table III).
-    kp : float
-        Proportional gain (the delayed channel).
     gamma_t : float or None
         Overrides the distributed damping.
 
@@ -625,6 +635,7 @@ def delayed_chain_limit(
     float
         The limit abscissa.
     """
+    kp = as_gains(gains).kp
     p, kp = as_normalized(params), _v.finite("kp", kp)
     gam = p.gamma_t if gamma_t is None else _v.finite("gamma_t", gamma_t)
     c, g = p.c, p.g

@@ -90,7 +90,7 @@ def check_bessel_gap_exp(answer: float, *, N: int) -> Feedback:
     from ..legendre import symbolic
 
     N = _order(N)
-    expected = float(symbolic.bessel_gap(sympy.exp(symbolic.x), N))
+    expected = float(symbolic.bessel_gap(N, sympy.exp(symbolic.x)))
     return check_number(answer, expected, rtol=1e-6, name=f"delta_{N}(e^x)")
 
 

@@ -92,14 +92,14 @@ def chain_abscissa(kp: float) -> float:
     """Real part of the neutral root chain at ``kp``."""
     from ..spectrum import chain_abscissa as _ca
 
-    return float(_ca(normalized(), kp))
+    return float(_ca(Gains(kp=kp), params=normalized()))
 
 
 def damped_kp_delay_bound() -> float:
     """Small-delay bound on ``kp`` of the damped root chain (``gamma_t > 0``)."""
     from ..spectrum import damped_kp_delay_bound as _dk
 
-    return float(_dk(normalized()))
+    return float(_dk(params=normalized()))
 
 
 # ------------------------------------------------------------------------ Theorem 1

@@ -82,7 +82,7 @@ def legendre_explorer(
     def series(name: str) -> tuple[np.ndarray, float, np.ndarray]:
         # the coefficients up to the last order once per function (the quadrature's cost)
         f = TEST_FUNCTIONS[name]
-        X, norm2 = legendre_coefficients_numeric(f, N_LIVE_MAX)
+        X, norm2 = legendre_coefficients_numeric(N_LIVE_MAX, f)
         return X, norm2, bessel_gaps(f, N_LIVE_MAX)
 
     def compute(name: str, N: int) -> dict:

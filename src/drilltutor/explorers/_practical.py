@@ -62,7 +62,7 @@ def live_bound(N: int, point: OperatingPoint, method: str = "stick") -> tuple[fl
         r = bound_nested(N, point, fractions=LIVE_MODE_FRACTIONS,
                          options=NestedOptions(rate_factors=LIVE_STEP2_RATES))
     else:
-        r = run_method(method, N, point, fractions=LIVE_MODE_FRACTIONS)
+        r = run_method(N, point, method, fractions=LIVE_MODE_FRACTIONS)
     return r.bound_H, r.verdict, r.tau0
 
 

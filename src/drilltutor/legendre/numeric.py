@@ -256,7 +256,7 @@ def gauss_nodes(n: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     return 0.5 * (y + 1.0), 0.5 * w
 
 
-def project(values: ArrayLike, weights: ArrayLike, nodes: ArrayLike, N: int) -> NDArray:
+def project(N: int, values: ArrayLike, weights: ArrayLike, nodes: ArrayLike) -> NDArray:
     """Projection coefficients ``X_k = int_0^1 f(x) L_k(x) dx`` by quadrature.
 
     ``values`` has shape ``(n_nodes,)`` or ``(n_nodes, m)``; the result has shape
@@ -264,12 +264,12 @@ def project(values: ArrayLike, weights: ArrayLike, nodes: ArrayLike, N: int) -> 
 
     Parameters
     ----------
+    N : int
+        Highest order ``>= 0``.
     values : array_like
         ``f`` at the nodes, shape ``(n_nodes,)`` or ``(n_nodes, m)``.
     weights, nodes : array_like
         Quadrature weights and nodes on ``[0, 1]`` (e.g. :func:`gauss_nodes`).
-    N : int
-        Highest order ``>= 0``.
 
     Returns
     -------

@@ -575,7 +575,7 @@ def _inner(f, g) -> sympy.Expr:
     return sympy.integrate(sympy.expand(sympy.sympify(f) * sympy.sympify(g)), (x, 0, 1))
 
 
-def legendre_coefficients(f, N: int) -> tuple[sympy.Expr, ...]:
+def legendre_coefficients(N: int, f) -> tuple[sympy.Expr, ...]:
     """``(X_0, ..., X_N)`` with ``X_k = int_0^1 f L_k dx`` (Eq. (15)), exact.
 
     Polynomials use :class:`sympy.Poly`; other expressions fall back to
@@ -583,10 +583,10 @@ def legendre_coefficients(f, N: int) -> tuple[sympy.Expr, ...]:
 
     Parameters
     ----------
-    f : sympy expression
-        A function of :data:`x` only.
     N : int
         Highest order ``>= 0``.
+    f : sympy expression
+        A function of :data:`x` only.
 
     Returns
     -------
@@ -597,7 +597,7 @@ def legendre_coefficients(f, N: int) -> tuple[sympy.Expr, ...]:
     return tuple(sympy.nsimplify(_inner(f, symbolic_legendre(k))) for k in range(N + 1))
 
 
-def bessel_gap(f, N: int, R=None) -> sympy.Expr:
+def bessel_gap(N: int, f, R=None) -> sympy.Expr:
     """Exact gap of Lemma 4: ``int f^T R f - sum_k (2k+1) X_k^T R X_k >= 0``.
 
     ``f`` is a sympy expression in :data:`x` (scalar; then ``R`` must be ``None``) or a
@@ -605,10 +605,10 @@ def bessel_gap(f, N: int, R=None) -> sympy.Expr:
 
     Parameters
     ----------
-    f : sympy expression or column sympy.Matrix
-        A function of :data:`x` (scalar or vector).
     N : int
         Order ``>= 0``.
+    f : sympy expression or column sympy.Matrix
+        A function of :data:`x` (scalar or vector).
     R : matrix or None
         Symmetric weight for a vector ``f`` (default identity); must be ``None`` for scalar ``f``.
 
@@ -625,7 +625,7 @@ def bessel_gap(f, N: int, R=None) -> sympy.Expr:
         R = sympy.eye(m) if R is None else sympy.Matrix(R)
         if R.shape != (m, m) or R != R.T:
             raise ParameterError(f"R must be a symmetric {m}x{m} matrix")
-        coef = [legendre_coefficients(f[i], N) for i in range(m)]
+        coef = [legendre_coefficients(N, f[i]) for i in range(m)]
         total = sympy.Integer(0)
         for i in range(m):
             for j in range(m):
@@ -636,11 +636,11 @@ def bessel_gap(f, N: int, R=None) -> sympy.Expr:
         return sympy.simplify(total)
     if R is not None:
         raise ParameterError("R is only used with a vector-valued f (a sympy column Matrix)")
-    X = legendre_coefficients(f, N)
+    X = legendre_coefficients(N, f)
     return sympy.simplify(_inner(f, f) - sum((2 * k + 1) * X[k] ** 2 for k in range(N + 1)))
 
 
-def bessel_tail(f, N: int) -> sympy.Expr:
+def bessel_tail(N: int, f) -> sympy.Expr:
     """``sum_{k > N} (2k+1) X_k^2`` for a polynomial ``f`` (a finite sum up to ``deg f``).
 
     For polynomials the Legendre series terminates, so the Bessel gap equals this tail
@@ -648,10 +648,10 @@ def bessel_tail(f, N: int) -> sympy.Expr:
 
     Parameters
     ----------
-    f : sympy expression
-        A polynomial in :data:`x`.
     N : int
         Order ``>= 0``.
+    f : sympy expression
+        A polynomial in :data:`x`.
 
     Returns
     -------
@@ -666,5 +666,5 @@ def bessel_tail(f, N: int) -> sympy.Expr:
     d = p.degree() if not p.is_zero else 0
     if d <= N:
         return sympy.Integer(0)
-    X = legendre_coefficients(f, d)
+    X = legendre_coefficients(d, f)
     return sum(((2 * k + 1) * X[k] ** 2 for k in range(N + 1, d + 1)), sympy.Integer(0))

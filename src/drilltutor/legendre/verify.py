@@ -32,7 +32,6 @@ __all__ = [
     "lemma_matrices_from",
     "TrigProfile",
     "random_trig_profile",
-    "random_state",
     "RandomState",
     "LemmaCheck",
     "lemma_residual_pde",
@@ -66,14 +65,14 @@ def _check_rng(rng) -> np.random.Generator:
 
 
 def lemma_matrices_from(
-    source: Source, N: int, c: float, gamma_t: float
+    N: int, source: Source, c: float, gamma_t: float
 ) -> tuple[NDArray, NDArray, NDArray]:
     """``(one_N, onebar_N, L_N)`` as float arrays from one of :data:`MATRIX_SOURCES`.
 
     Parameters
     ----------
-    source, N, c, gamma_t : str, int, float, float
-        One of :data:`MATRIX_SOURCES`, the order ``N >= 0``, wave speed and damping ``>= 0``.
+    N, source, c, gamma_t : int, str, float, float
+        The order ``N >= 0``, one of :data:`MATRIX_SOURCES`, wave speed and damping ``>= 0``.
 
     Returns
     -------
@@ -208,7 +207,7 @@ class RandomState:
         return float(r0), float(r1)
 
 
-def random_state(
+def _random_state(
     c: float,
     gamma_t: float,
     g_kp: float,
@@ -301,12 +300,12 @@ def lemma_residual_pde(
     """
     N = check_order(N)
     if state is None:
-        state = random_state(c, gamma_t, g_kp, ki, rng=rng)
+        state = _random_state(c, gamma_t, g_kp, ki, rng=rng)
     nodes, w = gauss_nodes(n_quad)
     basis = shifted_legendre_all(N, nodes)  # (N+1, n)
     X = (basis @ (w[:, None] * state.chi(nodes))).reshape(-1)
     dXdt = (basis @ (w[:, None] * state.chi_t(nodes))).reshape(-1)
-    mats = lemma_matrices_from(source, N, state.c, state.gamma_t)
+    mats = lemma_matrices_from(N, source, state.c, state.gamma_t)
     rhs = _rhs(mats, state.chi(0.0), state.chi(1.0), X)
     return LemmaCheck(N=N, source=source, dXdt=dXdt, rhs=rhs)
 
@@ -450,15 +449,15 @@ def _composite_nodes(f: PiecewiseFunction, n_per_piece: int):
 
 
 def legendre_coefficients_numeric(
-    f: PiecewiseFunction, N: int, n_per_piece: int | None = None
+    N: int, f: PiecewiseFunction, *, n_per_piece: int | None = None
 ) -> tuple[NDArray[np.float64], float]:
     """``(X_0..X_N, int_0^1 f^2)`` by composite Gauss quadrature between the break points,
     exact (to rounding) for piecewise polynomials of degree ``<= 2 n_per_piece - 1 - N``.
 
     Parameters
     ----------
-    f, N, n_per_piece : PiecewiseFunction, int, int or None
-        The function, highest order, Gauss nodes per piece (default ``max(64, N + 32)``).
+    N, f, n_per_piece : int, PiecewiseFunction, int or None
+        The highest order, the function, Gauss nodes per piece (default ``max(64, N + 32)``).
 
     Returns
     -------
@@ -490,7 +489,7 @@ def bessel_gaps(f: PiecewiseFunction, N_max: int) -> NDArray[np.float64]:
     numpy.ndarray
         The gaps for ``N = 0..N_max`` (``>= 0`` by Lemma 4).
     """
-    X, norm2 = legendre_coefficients_numeric(f, N_max)
+    X, norm2 = legendre_coefficients_numeric(N_max, f)
     k = np.arange(X.size)
     return norm2 - np.cumsum((2 * k + 1) * X**2)
 
@@ -542,9 +541,9 @@ def check_bessel(
     """
     N_max = check_order(N_max, "N_max")
     gaps = bessel_gaps(f, N_max)
-    _, norm2 = legendre_coefficients_numeric(f, 0)
+    _, norm2 = legendre_coefficients_numeric(0, f)
     K = 4 * N_max + 40 if K_tail is None else check_order(K_tail, "K_tail")
-    XK, _ = legendre_coefficients_numeric(f, K, n_per_piece=K + 48)
+    XK, _ = legendre_coefficients_numeric(K, f, n_per_piece=K + 48)
     k = np.arange(K + 1)
     terms = (2 * k + 1) * XK**2
     tail = np.array([terms[N + 1 :].sum() for N in range(N_max + 1)])
@@ -625,14 +624,15 @@ class LemmaResidual:
 
 
 def lemma_residual_along(
+    N: int,
     x: ArrayLike,
     times: ArrayLike,
     chi: ArrayLike,
-    N: int,
     c: float,
     gamma_t: float,
     chi0: ArrayLike | None = None,
     chi1: ArrayLike | None = None,
+    *,
     source: Source = "numeric",
     quadrature: Literal["simpson", "trapezoid"] = "simpson",
 ) -> LemmaResidual:
@@ -640,14 +640,16 @@ def lemma_residual_along(
 
     Parameters
     ----------
+    N
+        Projection order.
     x
         Strictly increasing grid from 0 to 1, shape ``(n_x,)`` (non-uniform allowed).
     times
         Increasing sample times, shape ``(n_t,)``, ``n_t >= 3``.
     chi
         ``chi(x, t)`` samples, shape ``(n_t, n_x, 2)`` (Riemann coordinates, Eq. (15)).
-    N, c, gamma_t
-        Projection order and the parameters of Eq. (18).
+    c, gamma_t
+        The parameters of Eq. (18).
     chi0, chi1
         ``chi(0, t)``, ``chi(1, t)``, shape ``(n_t, 2)`` (e.g. boundary values a simulator
         keeps separately); default: the grid's end samples ``chi[:, 0]``, ``chi[:, -1]``.
@@ -695,6 +697,6 @@ def lemma_residual_along(
     integrand = basis[None, :, :, None] * ch[:, None, :, :]  # (n_t, N+1, n_x, 2)
     X = rule(integrand, x=xs, axis=2).reshape(ts.size, -1)  # (n_t, 2(N+1))
     dXdt = np.gradient(X, ts, axis=0, edge_order=2)
-    mats = lemma_matrices_from(source, N, c, gamma_t)
+    mats = lemma_matrices_from(N, source, c, gamma_t)
     rhs = _rhs(mats, c0, c1, X)
     return LemmaResidual(times=ts, X=X, dXdt=dXdt, rhs=rhs)

@@ -21,8 +21,8 @@ from ._blocks import gamma_extra as gamma_extra
 from ._blocks import gamma_mu as gamma_mu
 from ._blocks import he as he
 from ._blocks import sym as sym
+from ._checks import _gain_pair as _gain_pair  # noqa: F401  (the engines' check)
 from ._checks import check_size as check_size
-from ._checks import gains as gains
 from ._checks import lmi_estimate as lmi_estimate
 from ._checks import order as order
 from ._checks import rate as rate
@@ -40,7 +40,7 @@ from ._core import solve as solve
 
 __all__ = [
     "DEFAULT_FORM", "FORMS", "Form", "U_matrix", "W_matrix", "check_form", "gamma_extra",
-    "gamma_mu", "he", "sym", "check_size", "gains", "lmi_estimate", "order", "rate",
+    "gamma_mu", "he", "sym", "check_size", "lmi_estimate", "order", "rate",
     "VERDICTS", "Certificate", "LyapunovValues", "SolveInfo", "Verdict", "decide", "max_eig",
     "min_eig", "solve", "finite_status", "NONFINITE",
 ]

@@ -11,7 +11,7 @@ from .. import validate
 from ..errors import ParameterError
 from ..limits import Limits, check
 
-__all__ = ["gains", "order", "rate", "lmi_estimate", "check_size", "N_MAX"]
+__all__ = ["order", "rate", "lmi_estimate", "check_size", "N_MAX"]
 
 #: Largest projection order any LMI accepts: its matrices alone take (2 N)^2 floats each (at
 #: N = 10**12 a MemoryError, not a refusal); the time estimate refuses far smaller ones.
@@ -23,8 +23,11 @@ N_MAX = 2000
 _T_REF, _N_REF, _POWER = 0.27, 16.0, 4.0
 
 
-def gains(kp, ki, *, need_equilibrium: bool = True) -> tuple[float, float]:
+def _gain_pair(kp, ki, *, need_equilibrium: bool = True) -> tuple[float, float]:
     """Validated PI gains of the paper's Eq. (9): ``kp >= 0`` finite, ``ki`` finite.
+
+    Private (issue 19): the engines' check of the two numbers unpacked from a
+    :class:`~drilltutor.Gains`; the public functions take the ``Gains`` itself.
 
     Parameters
     ----------

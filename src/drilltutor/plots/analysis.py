@@ -312,15 +312,17 @@ def critical_speed_figure(
 
 
 @styled
-def critical_map_figure(result, *, point: tuple[float, float] | None = None) -> Figure:
+def critical_map_figure(result, *, marker: tuple[float, float] | None = None) -> Figure:
     """The critical speed ``Omega0*`` over the ``kp-ki`` plane, with a colour bar.
 
     Parameters
     ----------
     result
         A :class:`drilltutor.hopf.CriticalMap`.
-    point
-        ``(kp, ki)`` to mark (for instance the paper's gains), or ``None``.
+    marker
+        ``(kp, ki)`` to mark with a star (for instance the paper's gains), or ``None``
+        (named ``point=`` before issue 19: it is a position on the map, not an
+        :class:`~drilltutor.OperatingPoint`).
 
     Returns
     -------
@@ -350,10 +352,10 @@ def critical_map_figure(result, *, point: tuple[float, float] | None = None) -> 
         handles.append(Patch(color="#e5f5e0", label="stable at every speed"))
     if (flat == 0).any():
         handles.append(Patch(color="#bdbdbd", label="unstable at every speed / no value"))
-    if point is not None:
-        ax.plot([point[0]], [point[1]], "*", color="C3", ms=14, mec="k", ls="none")
+    if marker is not None:
+        ax.plot([marker[0]], [marker[1]], "*", color="C3", ms=14, mec="k", ls="none")
         handles.append(Line2D([], [], marker="*", color="C3", mec="k", ms=14, ls="none",
-                              label=f"kp = {point[0]:g}, ki = {point[1]:g}"))
+                              label=f"kp = {marker[0]:g}, ki = {marker[1]:g}"))
     ax.set_title("Critical reference speed: the equilibrium is stable above it")
     if handles:
         fig.legend(handles=handles, loc="outside lower center", ncols=min(3, len(handles)))

@@ -67,7 +67,7 @@ def plot_legendre_family(N: int = 5, n_points: int = 401) -> Figure:
 
 
 @styled
-def plot_projection(name: str = "step", N: int = 5, N_max: int = 40) -> Figure:
+def plot_projection(N: int = 5, name: str = "step", *, N_max: int = 40) -> Figure:
     """A test function, its projection ``sum_k (2k+1) X_k L_k`` and the Bessel gap vs ``N``.
 
     The gap of the paper's Lemma 4 is drawn on a log scale; values at rounding level
@@ -75,10 +75,10 @@ def plot_projection(name: str = "step", N: int = 5, N_max: int = 40) -> Figure:
 
     Parameters
     ----------
-    name
-        A test function of ``drilltutor.legendre.verify.TEST_FUNCTIONS``.
     N
         Projection order shown.
+    name
+        A test function of ``drilltutor.legendre.verify.TEST_FUNCTIONS``.
     N_max
         Last order of the gap curve.
 
@@ -91,7 +91,7 @@ def plot_projection(name: str = "step", N: int = 5, N_max: int = 40) -> Figure:
     N_max = check_order(N_max, "N_max")
     if N > N_max:
         raise ParameterError(f"N must be <= N_max = {N_max}, got {N}")
-    X, norm2 = legendre_coefficients_numeric(f, N)
+    X, norm2 = legendre_coefficients_numeric(N, f)
     xs = np.linspace(0.0, 1.0, 801)
     k = np.arange(N + 1)
     proj = ((2 * k + 1) * X) @ shifted_legendre_all(N, xs)
@@ -164,9 +164,10 @@ def plot_lemma_residuals(
 
 @styled
 def plot_lemma_convergence(
+    N: int = 4,
     c: float = 1.5742,
     gamma_t: float = 0.27,
-    N: int = 4,
+    *,
     sizes: Sequence[int] = (21, 41, 81, 161, 321),
     T: float = 0.6,
 ) -> Figure:
@@ -174,10 +175,10 @@ def plot_lemma_convergence(
 
     Parameters
     ----------
-    c, gamma_t
-        Wave speed and damping.
     N
         Order.
+    c, gamma_t
+        Wave speed and damping.
     sizes
         Grid sizes ``n_x = n_t``.
     T
@@ -198,7 +199,7 @@ def plot_lemma_convergence(
             xs = np.linspace(0.0, 1.0, n)
             ts = np.linspace(0.0, T, n)
             chi = modal_solution(xs, ts, c, gamma_t)
-            rel.append(lemma_residual_along(xs, ts, chi, N, c, gamma_t, source=src).relative)
+            rel.append(lemma_residual_along(N, xs, ts, chi, c, gamma_t, source=src).relative)
         ax.loglog(s, rel, marker=marker, color=color, label=label)
         if src == "numeric":
             ax.loglog(s, 2 * rel[0] * (s[0] / s) ** 2, "k:", lw=0.8, label="slope $-2$")

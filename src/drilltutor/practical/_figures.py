@@ -20,21 +20,22 @@ from ._options import PAPER, STICK_VALID, BoundOptions
 __all__ = ["xbound_order_data", "energy_data", "typo_study", "FIGURES", "figure_data"]
 
 
-def xbound_order_data(N_values: Sequence[int] = tuple(range(8)),
+def xbound_order_data(point: OperatingPoint | None = None,
+                      N_values: Sequence[int] = tuple(range(8)),
                       tau0_values: Sequence[float | None] = (0.005, 0.01, 0.015, None), *,
-                      point: OperatingPoint | None = None, options: BoundOptions = PAPER,
+                      options: BoundOptions = PAPER,
                       executor: Executor | None = None,
                       progress: bool = True) -> dict[str, BoundCurve]:
     """The paper's Fig. 8: ``X_bound`` vs ``N`` for several ``tau0``.
 
     Parameters
     ----------
+    point
+        Operating point (``None``: the paper's, the figure's).
     N_values
         Orders.
     tau0_values
         Fixed ``tau0`` values; ``None`` for the optimal search.
-    point
-        Operating point (``None``: the paper's, the figure's).
     options
         Everything else (default :data:`PAPER`).
     executor, progress
@@ -186,7 +187,7 @@ def figure_data(name: str, *, quick: bool = False, N: int = 5,
         Ns = range(0, 6) if quick else range(0, 8)
         t9 = PRINTED["fig:xboundOmega0/tau0"]
         taus = (0.01, t9) if quick else (0.005, 0.01, 0.015, t9, None)
-        return xbound_order_data(Ns, taus, **kw)
+        return xbound_order_data(None, Ns, taus, **kw)
     if name == "xboundOmega0":
         om = [2.0, 5.0, 10.0, 20.0] if quick else list(np.linspace(1.0, 20.0, 20))
         return {"paper, tau0 = 0.0153": bound_curve(N, parameter="omega0", values=om,

@@ -19,7 +19,7 @@ from ..errors import ParameterError, ParameterTypeError
 from ..friction import T0 as torque_T0
 from ..friction import T_max as torque_T_max
 from ..friction import T_min as torque_T_min
-from ..lmi import check_form, gains, he, order
+from ..lmi import _gain_pair, check_form, he, order
 from ..operating import Gains, OperatingPoint, as_point
 from ..parameters import NormalizedParameters, normalize
 from ..theorem1 import S_N, Theorem1Matrices, build_matrices, theta_N
@@ -131,18 +131,18 @@ def build_practical(
         params = normalize()
     if not isinstance(params, NormalizedParameters):
         raise ParameterTypeError("params must be NormalizedParameters (see drilltutor.normalize)")
-    kp, ki = gains(kp, ki, need_equilibrium=True)
+    kp, ki = _gain_pair(kp, ki, need_equilibrium=True)
     N = order(N)
     omega0 = validate.positive("omega0", omega0)
     fr = params.friction
-    t_min = torque_T_min(fr) if t_min is None else validate.nonnegative("t_min", t_min)
-    t_max = torque_T_max(fr) if t_max is None else validate.finite("t_max", t_max)
+    t_min = torque_T_min(friction=fr) if t_min is None else validate.nonnegative("t_min", t_min)
+    t_max = torque_T_max(friction=fr) if t_max is None else validate.finite("t_max", t_max)
     if t_max <= 0 or t_max < t_min:
         raise ParameterError(f"t_max must be > 0 and >= t_min = {t_min:g}, got {t_max:g}")
     unit = fr.T_sb if torque_unit is None else validate.positive("torque_unit", torque_unit)
     m = build_matrices(N, Gains(kp, ki), params=params)
     return PracticalMatrices(
-        m=m, omega0=omega0, alpha2=params.alpha2, T0=torque_T0(omega0, fr),
+        m=m, omega0=omega0, alpha2=params.alpha2, T0=torque_T0(omega0, friction=fr),
         t_min=float(t_min), t_max=float(t_max), torque_unit=float(unit),
     )
 

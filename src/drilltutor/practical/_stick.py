@@ -217,8 +217,8 @@ def sector_check(
     SectorCheck
     """
     fr = result.params.friction
-    t_min = torque_T_min(fr) if t_min is None else validate.nonnegative("t_min", t_min)
-    t_max = torque_T_max(fr) if t_max is None else validate.positive("t_max", t_max)
+    t_min = torque_T_min(friction=fr) if t_min is None else validate.nonnegative("t_min", t_min)
+    t_max = torque_T_max(friction=fr) if t_max is None else validate.positive("t_max", t_max)
     sel = _window(result, window)
     t = result.t[sel]
     w = _time_weights(t)

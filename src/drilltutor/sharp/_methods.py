@@ -475,16 +475,18 @@ _RUNNERS = {"stick": bound_stick, "piecewise": bound_piecewise, "modes": bound_m
             "nested": bound_nested}
 
 
-def run_method(method: str, N: int = 5, point: OperatingPoint | None = None, *,
+def run_method(N: int, point: OperatingPoint | None, method: str, *,
                params: NormalizedParameters | None = None, executor: Executor | None = None,
                fractions: tuple[float, ...] = TAU0_FRACTIONS) -> MethodResult:
     """Run one method of :data:`METHODS` by name.
 
     Parameters
     ----------
+    N, point
+        As :func:`bound_modes` (``point=None``: the paper's).
     method
         Name in :data:`METHODS`.
-    N, point, params, executor, fractions
+    params, executor, fractions
         As :func:`bound_modes` (``executor`` and ``fractions`` are ignored by ``"stick"``
         and ``"piecewise"``, which search ``tau0`` themselves).
 
@@ -526,8 +528,7 @@ def _best_run(method: str, N: int, point: OperatingPoint, params, executor) -> M
     if method == "nested":
         return bound_nested(N, point, params=params, executor=executor,
                             fractions=BEST_FRACTIONS, options=BEST_NESTED)
-    return run_method(method, N, point, params=params, executor=executor,
-                      fractions=BEST_FRACTIONS)
+    return run_method(N, point, method, params=params, executor=executor, fractions=BEST_FRACTIONS)
 
 
 def best_bound(N: int, point: OperatingPoint | None = None, *,

@@ -141,7 +141,7 @@ def compare_methods(N: int, point: OperatingPoint | None = None, *,
     t_end = validate.nonnegative("t_end", t_end)
     sim = simulated_attractor(point, params=params, t_end=t_end) if t_end > 0 else None
     att = sim.worst if sim is not None else math.nan
-    results = tuple(run_method(m, N, point, params=params, executor=executor)
+    results = tuple(run_method(N, point, m, params=params, executor=executor)
                     for m in methods)
     rows = tuple(
         MethodRow(method=r.method, bound_H=r.bound_H,

@@ -22,7 +22,6 @@ from ._decay import DecaySearch as DecaySearch
 from ._decay import decay_rate as decay_rate
 from ._identity import IdentityCheck as IdentityCheck
 from ._identity import lyapunov_identity as lyapunov_identity
-from ._identity import random_admissible_state as random_admissible_state
 from ._lmi import DEFAULT_MARGIN_TOL as DEFAULT_MARGIN_TOL
 from ._lmi import VERDICTS as VERDICTS
 from ._lmi import StabilityCertificate as StabilityCertificate
@@ -46,7 +45,7 @@ from ._matrices import theta_N as theta_N
 __all__ = [
     "Theorem1Matrices", "build_matrices", "he", "theta1", "theta2", "Q_N", "S_N", "theta_N",
     "gamma_extra", "U_matrix", "W_matrix", "FORMS", "printed_D_N", "theta_mu", "gamma_mu",
-    "IdentityCheck", "random_admissible_state", "lyapunov_identity", "StabilityCertificate",
+    "IdentityCheck", "lyapunov_identity", "StabilityCertificate",
     "Theorem1LMI", "stability", "DecayRateResult", "DecaySearch", "decay_rate", "StabilityMap",
     "stability_map", "VERDICTS", "DEFAULT_MARGIN_TOL",
 ]

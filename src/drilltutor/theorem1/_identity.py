@@ -16,10 +16,11 @@ from numpy.typing import NDArray
 
 from ..legendre import gauss_nodes, shifted_legendre_all
 from ..lmi import W_matrix, gamma_mu, he
+from ..operating import Gains, OperatingPoint, as_gains
 from ..parameters import NormalizedParameters, normalize
 from ._matrices import _build_matrices, theta1
 
-__all__ = ["IdentityCheck", "random_admissible_state", "lyapunov_identity"]
+__all__ = ["IdentityCheck", "lyapunov_identity"]
 
 
 @dataclass(frozen=True)
@@ -44,7 +45,7 @@ class IdentityCheck:
     dZ_error: float  # max |dZ_N/dt - D xi| / max |dZ_N/dt|
 
 
-def random_admissible_state(
+def _random_admissible_state(
     params: NormalizedParameters, kp: float, ki: float, degree: int, rng: np.random.Generator
 ) -> tuple[np.polynomial.Polynomial, np.polynomial.Polynomial, float, float]:
     """Random polynomial deviation state ``(phi_x, phi_t, z1, z2)`` meeting the BCs.
@@ -79,11 +80,10 @@ def random_admissible_state(
 
 
 def lyapunov_identity(
-    params: NormalizedParameters | None,
-    kp: float,
-    ki: float,
     N: int,
+    gains: Gains | OperatingPoint | None = None,
     *,
+    params: NormalizedParameters | None = None,
     mu: float = 0.0,
     degree: int = 7,
     seed: int = 0,
@@ -105,14 +105,13 @@ def lyapunov_identity(
 
     Parameters
     ----------
-    params
-        Normalised parameters (``None``: the paper's).
-    kp
-        Proportional gain of the paper's Eq. (9), ``>= 0``.
-    ki
-        Integral gain of the paper's Eq. (9).
     N
         Projection order ``>= 0``.
+    gains
+        PI gains of the paper's Eq. (9): :class:`~drilltutor.Gains` or an
+        :class:`~drilltutor.OperatingPoint` (its gains); ``None``: the paper's.
+    params
+        Normalised parameters (``None``: the paper's).
     mu
         Decay rate.
     degree
@@ -128,10 +127,11 @@ def lyapunov_identity(
     """
     if params is None:
         params = normalize()
+    kp, ki = as_gains(gains)
     m = _build_matrices(params, kp, ki, N)
     rng = np.random.default_rng(seed)
     c, gam = params.c, params.gamma_t
-    p, q, z1, z2 = random_admissible_state(params, m.kp, m.ki, degree, rng)
+    p, q, z1, z2 = _random_admissible_state(params, m.kp, m.ki, degree, rng)
     pt = q.deriv()
     qt = c**2 * p.deriv() - gam * q
     z1t = -params.c_b * params.alpha2 * z1 - params.alpha1 * p(1.0)

@@ -18,10 +18,10 @@ from ..lmi import (
     DEFAULT_FORM,
     Certificate,
     LyapunovValues,
+    _gain_pair,
     check_form,
     check_size,
     decide,
-    gains,
     gamma_mu,
     he,
     min_eig,
@@ -206,7 +206,7 @@ class Theorem1LMI:
                  form: str = DEFAULT_FORM, *, margin_tol: float = DEFAULT_MARGIN_TOL,
                  limits: Limits | None = None) -> None:
         self.form = check_form(form)
-        kp, ki = gains(kp, ki, need_equilibrium=True)
+        kp, ki = _gain_pair(kp, ki, need_equilibrium=True)
         self.margin_tol = validate.positive("margin_tol", margin_tol)
         N = order(N)
         check_size(f"Theorem 1 LMI (N = {N})", 2 * (N + 1) + 4, 1, limits)  # before building
@@ -284,7 +284,7 @@ class Theorem1LMI:
         return th + 2 * self.mu * (F.T @ PP @ F)
 
     def _set_gains(self, kp: float, ki: float) -> None:
-        kp, ki = gains(kp, ki, need_equilibrium=True)
+        kp, ki = _gain_pair(kp, ki, need_equilibrium=True)
         if (kp, ki) != (self.m.kp, self.m.ki):
             self.m = _build_matrices(self.params, kp, ki, self.m.N)
             self._family = None

@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 from .. import validate
 from ..errors import ParameterError
 from ..limits import Limits
-from ..lmi import DEFAULT_FORM, check_form, check_size, gains, order, rate
+from ..lmi import DEFAULT_FORM, _gain_pair, check_form, check_size, order, rate
 from ..operating import Gains
 from ..parallel import map_jobs
 from ..parameters import NormalizedParameters, normalize
@@ -109,9 +109,9 @@ def stability_map(N: int, kps, kis, *, mu: float | str = 0.0, mu_fraction: float
     if kps.size == 0 or kis.size == 0:
         raise ParameterError("kps and kis must be non-empty")
     for kp in kps:
-        gains(float(kp), 1.0)
+        _gain_pair(float(kp), 1.0)
     for ki in kis:
-        gains(0.0, float(ki))
+        _gain_pair(0.0, float(ki))
     if isinstance(mu, str):
         validate.choice("mu", mu, ("mu_max",))
         mu_arg: float | tuple = ("mu_max", validate.positive("mu_fraction", mu_fraction))

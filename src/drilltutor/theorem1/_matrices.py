@@ -27,7 +27,7 @@ from numpy.typing import NDArray
 from .. import validate
 from ..errors import ParameterTypeError
 from ..legendre import ell_matrix, lemma_matrices
-from ..lmi import DEFAULT_FORM, FORMS, check_form, gains, he, order
+from ..lmi import DEFAULT_FORM, FORMS, _gain_pair, check_form, he, order
 from ..operating import Gains, OperatingPoint, as_gains
 from ..parameters import NormalizedParameters, normalize
 
@@ -146,7 +146,7 @@ def _build_matrices(
     if not isinstance(params, NormalizedParameters):
         raise ParameterTypeError("params must be NormalizedParameters (see drilltutor.normalize)")
     N = order(N)
-    kp, ki = gains(kp, ki, need_equilibrium=False)
+    kp, ki = _gain_pair(kp, ki, need_equilibrium=False)
     c, gamma_t = params.c, params.gamma_t
     nX = 2 * (N + 1)
     n_Z = nX + 2
