@@ -71,9 +71,8 @@ def test_unstable_for_negative_ki():
 
 def test_delay_destabilises_only_beyond_bound_undamped():
     g = kp_delay_bound(params=PU)
-    assert sp.delayed_chain_limit(Gains(kp=0.5 * g),
-                                  params=PU) < 0 < sp.delayed_chain_limit(Gains(kp=2.5 * g),
-                                                                          params=PU)
+    assert (sp.delayed_chain_limit(Gains(kp=0.5 * g), params=PU) < 0
+            < sp.delayed_chain_limit(Gains(kp=2.5 * g), params=PU))
     a_lo, _ = sp.delayed_abscissa(Gains(0.5 * g, 10.0), 0.01, params=PU, delay_on="proportional")
     a_hi, root = sp.delayed_abscissa(Gains(2.5 * g, 10.0), 0.01, params=PU, delay_on="proportional")
     assert a_lo < 0 < a_hi

@@ -667,7 +667,9 @@ def damped_kp_delay_bound(
     from scipy.optimize import brentq
 
     p = as_normalized(params)
-    f = functools.partial(delayed_chain_limit, p, gamma_t=gamma_t)
+    def f(kp: float) -> float:
+        return delayed_chain_limit(Gains(kp=kp), params=p, gamma_t=gamma_t)
+
     hi = max(p.g, 1e-6)
     while f(hi) <= 0:
         hi *= 2

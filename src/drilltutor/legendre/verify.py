@@ -624,17 +624,9 @@ class LemmaResidual:
 
 
 def lemma_residual_along(
-    N: int,
-    x: ArrayLike,
-    times: ArrayLike,
-    chi: ArrayLike,
-    c: float,
-    gamma_t: float,
-    chi0: ArrayLike | None = None,
-    chi1: ArrayLike | None = None,
-    *,
-    source: Source = "numeric",
-    quadrature: Literal["simpson", "trapezoid"] = "simpson",
+    N: int, x: ArrayLike, times: ArrayLike, chi: ArrayLike, c: float, gamma_t: float,
+    chi0: ArrayLike | None = None, chi1: ArrayLike | None = None, *,
+    source: Source = "numeric", quadrature: Literal["simpson", "trapezoid"] = "simpson",
 ) -> LemmaResidual:
     """Check (c): Eq. (32) along a sampled trajectory (e.g. from a simulator).
 

@@ -137,8 +137,8 @@ class Theorem1Family:
         Tz = T[: m.n_Z]
         Ps, S, R, Q, t = self.unpack(x)
         P = Ps / Tz[:, None] / Tz[None, :]
-        th = T[:, None] * theta_mu(m, P, *S, *R, Q, mu, self.form) * T[None, :]
-        g = [gamma_mu(m, *S, *R, Q, mu, xx, self.form) for xx in (0.0, 1.0)]
+        th = T[:, None] * theta_mu(m, P, *S, *R, Q, mu=mu, form=self.form) * T[None, :]
+        g = [gamma_mu(m, *S, *R, Q, xx, mu=mu, form=self.form) for xx in (0.0, 1.0)]
         return [-sym(th) - t * np.eye(m.n_xi), sym(Ps + S_N(m, *S)) - t * np.eye(m.n_Z),
                 Q - t * np.eye(2), sym(g[0]) - t * np.eye(2), sym(g[1]) - t * np.eye(2)]
 
