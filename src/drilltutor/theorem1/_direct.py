@@ -69,13 +69,13 @@ class Theorem1Family:
         th0, th1, g00, g01, g10, g11, sn = [], [], [], [], [], [], []
         for j in range(_N_OTHER):
             S1, S2, R1, R2, Q = _other_values(j)
-            a = theta_mu(m, zero, S1, S2, R1, R2, Q, 0.0, form)
-            b = theta_mu(m, zero, S1, S2, R1, R2, Q, 1.0, form)
+            a = theta_mu(m, zero, S1, S2, R1, R2, Q, mu=0.0, form=form)
+            b = theta_mu(m, zero, S1, S2, R1, R2, Q, mu=1.0, form=form)
             th0.append(T[:, None] * a * T[None, :])
             th1.append(T[:, None] * (b - a) * T[None, :])
             for x, (l0, l1) in ((0.0, (g00, g01)), (1.0, (g10, g11))):
-                c0 = gamma_mu(m, S1, S2, R1, R2, Q, 0.0, x, form)
-                c1 = gamma_mu(m, S1, S2, R1, R2, Q, 1.0, x, form)
+                c0 = gamma_mu(m, S1, S2, R1, R2, Q, x, mu=0.0, form=form)
+                c1 = gamma_mu(m, S1, S2, R1, R2, Q, x, mu=1.0, form=form)
                 l0.append(c0)
                 l1.append(c1 - c0)
             sn.append(S_N(m, S1, S2))
@@ -137,8 +137,8 @@ class Theorem1Family:
         Tz = T[: m.n_Z]
         Ps, S, R, Q, t = self.unpack(x)
         P = Ps / Tz[:, None] / Tz[None, :]
-        th = T[:, None] * theta_mu(m, P, *S, *R, Q, mu, self.form) * T[None, :]
-        g = [gamma_mu(m, *S, *R, Q, mu, xx, self.form) for xx in (0.0, 1.0)]
+        th = T[:, None] * theta_mu(m, P, *S, *R, Q, mu=mu, form=self.form) * T[None, :]
+        g = [gamma_mu(m, *S, *R, Q, xx, mu=mu, form=self.form) for xx in (0.0, 1.0)]
         return [-sym(th) - t * np.eye(m.n_xi), sym(Ps + S_N(m, *S)) - t * np.eye(m.n_Z),
                 Q - t * np.eye(2), sym(g[0]) - t * np.eye(2), sym(g[1]) - t * np.eye(2)]
 

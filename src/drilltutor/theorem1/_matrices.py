@@ -27,7 +27,7 @@ from numpy.typing import NDArray
 from .. import validate
 from ..errors import ParameterTypeError
 from ..legendre import ell_matrix, lemma_matrices
-from ..lmi import DEFAULT_FORM, FORMS, check_form, gains, he, order
+from ..lmi import DEFAULT_FORM, FORMS, _gain_pair, check_form, he, order
 from ..operating import Gains, OperatingPoint, as_gains
 from ..parameters import NormalizedParameters, normalize
 
@@ -146,7 +146,7 @@ def _build_matrices(
     if not isinstance(params, NormalizedParameters):
         raise ParameterTypeError("params must be NormalizedParameters (see drilltutor.normalize)")
     N = order(N)
-    kp, ki = gains(kp, ki, need_equilibrium=False)
+    kp, ki = _gain_pair(kp, ki, need_equilibrium=False)
     c, gamma_t = params.c, params.gamma_t
     nX = 2 * (N + 1)
     n_Z = nX + 2
@@ -326,7 +326,7 @@ def printed_D_N(m: Theorem1Matrices, reading: str = "defTheo") -> NDArray[np.flo
     return np.vstack([m.J_N, c * M_pr])
 
 
-def theta_mu(m: Theorem1Matrices, P, S1, S2, R1, R2, Q, mu, form: str = DEFAULT_FORM):
+def theta_mu(m: Theorem1Matrices, P, S1, S2, R1, R2, Q, *, mu, form: str = DEFAULT_FORM):
     """``Theta_{N, mu}`` of Corollary 1 (Corollary 1).
 
     ``form="printed"`` is the paper's Eq. (21), ``Theta_N + 2 mu F^T (P + S_N) F``;
