@@ -287,7 +287,7 @@ class PracticalFamily:
             out.append(svec(-sym(D * X) - mg * np.eye(nb)))
         mu = 0.0 if opts.form == "printed" else 0.5 * tau0
         for xx in (0.0, 1.0):
-            g = gamma_mu(m, c.S1, c.S2, c.R1, c.R2, c.Q, mu, xx)
+            g = gamma_mu(m, c.S1, c.S2, c.R1, c.R2, c.Q, xx, mu=mu)
             out.append(svec(s * sym(g) - mg * np.eye(2)))
         M = s * sym(c.P + S_N(m, c.S1, c.S2))
         if opts.form == "printed":
