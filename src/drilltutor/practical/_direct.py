@@ -29,7 +29,7 @@ from ..lmi import W_matrix, gamma_extra, gamma_mu, sym
 from ..lmi._conic import AffineFamily, make_affine_family, solve_affine, svec
 from ..lmi._core import SolveInfo
 from ..theorem1 import Q_N, S_N, theta1
-from ._lmi import _PHASE2_MAX_MARGIN, PracticalVariables, _degree, _eps_weights, _split
+from ._lmi import _PHASE2_MAX_MARGIN, PracticalVariables, _degree, _eps_direction, _split
 from ._matrices import PracticalMatrices, base_matrix, selectors
 from ._options import BoundOptions
 from ._regions import region_matrix, sector_regions
@@ -171,12 +171,7 @@ class PracticalFamily:
             put(g0, gt)
         if opts.form == "printed":
             put(_sy(M) - t * eye(nZ))
-        if opts.which_eps == "printed":
-            e = np.zeros((nZ, nZ))
-            e[0, 0] = 1.0
-        else:
-            e = np.diag(_eps_weights(m))
-        put(_sy(M) - eps * e)
+        put(_sy(M) - eps * _eps_direction(m, opts.which_eps))
         return [np.concatenate([parts[j][0]] + [svec(B) for B in parts[j][1:]], axis=1)
                 for j in range(_PARTS)]
 
@@ -185,8 +180,7 @@ class PracticalFamily:
         pm, opts, m = self.pm, self.opts, self.pm.m
         nZ, nb = m.n_Z, pm.n_bar
         mg = 0.0 if phase2 else opts.margin
-        n_nn = 4 + self.nf + (0 if opts.which_eps == "printed" else 2) + (2 if phase2 else 0)
-        nn = np.zeros((_PARTS, n_nn))
+        nn = np.zeros((_PARTS, self._n_nonneg(phase2)))
         nn[0, :2] = -mg
         if phase2:
             nn[0, -1] = _PHASE2_MAX_MARGIN
@@ -204,11 +198,15 @@ class PracticalFamily:
         out = [np.concatenate([rows[0][j]] + [svec(b[j]) for b in blocks]) for j in range(_PARTS)]
         return np.array(out)
 
+    def _n_nonneg(self, phase2: bool) -> int:
+        """Rows of the nonnegative cone: S - t (two), R (two), the multipliers, with eps_1
+        the two ``S >= eps / 2``, in phase 2 ``eps >= eps_lo`` and ``t <= max``."""
+        return 4 + self.nf + (0 if self.opts.which_eps == "printed" else 2) + (2 if phase2 else 0)
+
     def cones(self, phase2: bool) -> tuple[tuple[str, int], ...]:
         """The cones in row order."""
         opts, nZ, nb = self.opts, self.pm.m.n_Z, self.pm.n_bar
-        n_nn = 4 + self.nf + (0 if opts.which_eps == "printed" else 2) + (2 if phase2 else 0)
-        out = [("nonneg", n_nn), ("psd", 2)] + [("psd", nb)] * len(self.regions)
+        out = [("nonneg", self._n_nonneg(phase2)), ("psd", 2)] + [("psd", nb)] * len(self.regions)
         out += [("psd", 2), ("psd", 2)] + ([("psd", nZ)] if opts.form == "printed" else [])
         return tuple(out + [("psd", nZ)])
 
@@ -292,12 +290,7 @@ class PracticalFamily:
         M = s * sym(c.P + S_N(m, c.S1, c.S2))
         if opts.form == "printed":
             out.append(svec(M - mg * np.eye(m.n_Z)))
-        if opts.which_eps == "printed":
-            e = np.zeros((m.n_Z, m.n_Z))
-            e[0, 0] = 1.0
-        else:
-            e = np.diag(_eps_weights(m))
-        out.append(svec(M - eps * e))
+        out.append(svec(M - eps * _eps_direction(m, opts.which_eps)))
         return np.concatenate(out)
 
     def _check(self, fam: AffineFamily, phase2: bool) -> None:

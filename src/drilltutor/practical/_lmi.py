@@ -62,6 +62,16 @@ def _eps_weights(m: Theorem1Matrices) -> NDArray[np.float64]:
     return w
 
 
+def _eps_direction(m: Theorem1Matrices, which_eps: str) -> NDArray[np.float64]:
+    """The matrix ``E`` of the bound's LMI ``P_N + S_N - eps E >= 0``: ``e_1 e_1^T`` for the
+    printed ``eps_P``, else ``diag`` of :func:`_eps_weights` (``eps_1``)."""
+    if which_eps == "printed":
+        e = np.zeros((m.n_Z, m.n_Z))
+        e[0, 0] = 1.0
+        return e
+    return np.diag(_eps_weights(m))
+
+
 def eps_values(m: Theorem1Matrices, P: NDArray, S1: float, S2: float) -> dict[str, float]:
     """Largest ``eps_P`` and ``eps_1`` certified by numeric ``P_N, S``.
 
@@ -292,12 +302,8 @@ class _PracticalLMI:
         M = P + S_N(m, S1, S2)
         if opts.form == "printed":
             cons.append(sym(M) >> mg * np.eye(nZ))
-        if opts.which_eps == "printed":
-            e = np.zeros((nZ, nZ))
-            e[0, 0] = 1.0
-            cons.append(sym(M - self.eps * e) >> 0)
-        else:
-            cons.append(sym(M - self.eps * np.diag(_eps_weights(m))) >> 0)
+        cons.append(sym(M - self.eps * _eps_direction(m, opts.which_eps)) >> 0)
+        if opts.which_eps != "printed":
             cons.append(cp.hstack([S1, S2]) >= 0.5 * self.eps)
         return cons
 
