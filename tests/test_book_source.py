@@ -7,7 +7,7 @@ written as a link to it (``[Theorem 7.1](07_theorem1.ipynb)``), and
 ``test_browser.test_chapter_links_name_what_the_target_numbers`` checks, on the built book,
 that the number in such a link exists on the page it links to.  These checks read the
 sources only: no kernel, no browser (the JupyterLab test sees the same problems, minutes
-later).
+later; the role and directive check is its own :func:`test_jupyterlab.source_problems`).
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ import re
 from pathlib import Path
 
 import pytest
+from test_jupyterlab import source_problems  # the one list of what jupyterlab-myst renders
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "book").glob("*.ipynb"))
@@ -26,8 +27,6 @@ REF = re.compile(r"\{(prf:ref|eq|numref|ref)\}`([^`]+)`")
 LABELS = (re.compile(r"^[ \t]*:(?:label|name):[ \t]*(\S+)", re.M),
           re.compile(r"\$\$[ \t]*\(([^)\s]+)\)"),
           re.compile(r"^\(([^)\s]+)\)=[ \t]*$", re.M))
-#: roles JupyterLab shows as raw text or as a broken link
-RAW_IN_LAB = re.compile(r"\{(doc|cite|cite:p|cite:t|glue|glue:text|glue:md)\}`")
 
 
 def _labels(nb: dict) -> set[str]:
@@ -66,11 +65,9 @@ def test_every_reference_resolves_within_its_notebook(rel):
 
 
 @pytest.mark.parametrize("rel", NOTEBOOKS)
-def test_no_role_that_jupyterlab_shows_raw(rel):
+def test_every_role_and_directive_renders_in_jupyterlab(rel):
+    """The JupyterLab test's own source check (roles and directives jupyterlab-myst renders,
+    every ``{eval}`` with its stored value), on every notebook, without a browser."""
     nb = json.loads((ROOT / rel).read_text())
-    bad = [f"markdown cell {k}: {m.group(0)}" for k, c in enumerate(nb["cells"])
-           if c["cell_type"] == "markdown"
-           for m in RAW_IN_LAB.finditer("".join(c["source"]))]
-    assert not bad, (f"{rel}: roles JupyterLab shows raw or as a dead link "
-                     "({doc}: write [chapter 7](07_theorem1.ipynb); {cite}: an author-year "
-                     "link to references.md; {glue}: {eval}):\n  " + "\n  ".join(bad))
+    problems, _ = source_problems(nb)
+    assert not problems, f"{rel}:\n  " + "\n  ".join(problems)
