@@ -19,6 +19,8 @@ from __future__ import annotations
 import base64
 import io
 import pickle
+import struct
+import zlib
 
 from matplotlib.figure import Figure
 from matplotlib.text import Text
@@ -43,14 +45,27 @@ def _smallest_text(fig: Figure) -> tuple[float, str]:
     return size * DPI / 72.0, text
 
 
+def _text_chunk(key: str, value: str) -> bytes:
+    """A PNG ``tEXt`` chunk (Latin-1 keyword and text, as PIL writes them)."""
+    data = key.encode("latin-1") + b"\0" + value.encode("latin-1", "replace")
+    return (struct.pack(">I", len(data)) + b"tEXt" + data
+            + struct.pack(">I", zlib.crc32(b"tEXt" + data) & 0xFFFFFFFF))
+
+
+_IHDR_END = 8 + 4 + 4 + 13 + 4  # signature, then the IHDR chunk (length, type, data, CRC)
+
+
 def _png(fig: Figure, layout: str) -> bytes:
-    fig.draw_without_rendering()  # tick labels exist only once drawn
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight")
+    # the saving drew the figure, so its tick labels exist: the smallest text is measured
+    # now and its chunks put after the header, instead of a draw of their own before it
     px, text = _smallest_text(fig)
     meta = {"drilltutor-layout": layout, "drilltutor-font-px": f"{px:.2f}",
-            "drilltutor-smallest-text": text[:60].encode("latin-1", "replace").decode("latin-1")}
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=DPI, bbox_inches="tight", metadata=meta)
-    return buf.getvalue()
+            "drilltutor-smallest-text": text[:60]}
+    png = buf.getvalue()
+    chunks = b"".join(_text_chunk(k, v) for k, v in meta.items())
+    return png[:_IHDR_END] + chunks + png[_IHDR_END:]
 
 
 _UNPICKLABLE = (pickle.PicklingError, AttributeError, TypeError)
@@ -66,10 +81,12 @@ def _desktop(fig: Figure) -> bytes:
     # a legend or label added in a notebook after the plot function gets the book's size,
     # and a legend made wider than the figure there gets fewer columns
     enforce_sizes(fig)
-    if any(_legend_overflow(fig, leg) > 1.0 for leg in fig.legends):
-        _relegend(fig)
-    if fig._suptitle is not None:
-        _wrap_to(fig._suptitle, fig, 0.95 * fig.bbox.width)
+    if fig.legends or fig._suptitle is not None:
+        fig.draw_without_rendering()  # one draw measures the legends and the title
+        if fig._suptitle is not None:
+            _wrap_drawn(fig._suptitle, 0.95 * fig.bbox.width)
+        if any(_legend_overflow(fig, leg) > 1.0 for leg in fig.legends):
+            _relegend(fig)
     return _png(fig, "desktop")
 
 
@@ -118,8 +135,10 @@ def _stack(fig: Figure, axes: list) -> int:
 
 
 def _legend_overflow(fig: Figure, leg) -> float:
-    """Width of a legend over the width it may take (``<= 1``: it fits)."""
-    fig.draw_without_rendering()
+    """Width of a legend over the width it may take (``<= 1``: it fits).
+
+    A legend's size does not depend on where it is placed, so it is measured with the
+    figure's renderer without drawing the figure."""
     return leg.get_window_extent().width / (0.92 * fig.bbox.width)
 
 
@@ -181,12 +200,12 @@ def _broken(s: str, limit: int) -> str:
     return "\n".join([*lines, line])
 
 
-def _wrap_to(text: Text, fig: Figure, avail: float) -> None:
-    """Break ``text`` into lines until it fits ``avail`` display pixels (between words)."""
+def _wrap_drawn(text: Text, avail: float) -> None:
+    """Break ``text`` (of a drawn figure) between words until it fits ``avail`` display
+    pixels."""
     s = text.get_text()
     if not s.strip():
         return
-    fig.draw_without_rendering()
     width = text.get_window_extent().width
     if width > avail:
         longest = max(len(line) for line in s.split("\n"))
@@ -223,16 +242,19 @@ def _phone(phone: Figure) -> bytes:
     phone.set_size_inches(PHONE_WIDTH, rows * PANEL_HEIGHT + 0.3)
     legend_rows = _relegend(phone, most=2)
     phone.set_size_inches(PHONE_WIDTH, rows * PANEL_HEIGHT + legend_rows * LEGEND_ROW + 0.3)
-    phone.draw_without_rendering()
     for ax in axes:
         _fewer_ticks(ax)
+    # one draw measures every title and label against its axes: wrapping one of them
+    # changes the height of the axes, not their width
+    phone.draw_without_rendering()
+    for ax in axes:
+        box = ax.get_window_extent()
         # a title or x label is centred on its axes: wider than them, it leaves the figure
-        width = ax.get_window_extent().width
-        _wrap_to(ax.title, phone, 1.05 * width)
-        _wrap_to(ax.xaxis.label, phone, 1.05 * width)
-        _wrap_to(ax.yaxis.label, phone, 1.05 * ax.get_window_extent().height)
+        _wrap_drawn(ax.title, 1.05 * box.width)
+        _wrap_drawn(ax.xaxis.label, 1.05 * box.width)
+        _wrap_drawn(ax.yaxis.label, 1.05 * box.height)
     if phone._suptitle is not None:
-        _wrap_to(phone._suptitle, phone, 0.95 * phone.bbox.width)
+        _wrap_drawn(phone._suptitle, 0.95 * phone.bbox.width)
     return _png(phone, "phone")
 
 
