@@ -529,10 +529,14 @@ def two_phase(v: dict, cons: list, opts, *, key: str, make, verify,
     target, cert = float(target), None
     # a looser target when the first is too tight (phase 1 may stop "inaccurate" below the
     # true optimum: then the best margin ``t`` is negative)
+    # phase 2 is compiled once: each rung of the ladder only changes the bound on rho^2
+    # (a parameter), and cvxpy re-applies it instead of compiling the LMI again
+    bound = cp.Parameter(nonneg=True)
+    phase2 = cp.Problem(cp.Maximize(v["t"]),
+                        cons + [v["rho2"] <= bound, v["t"] <= opts.max_margin])
     for slack in (f * opts.slack for f in ladder):
-        status = _run(cp.Problem(cp.Maximize(v["t"]),
-                                 cons + [v["rho2"] <= (1.0 + slack) * target,
-                                         v["t"] <= opts.max_margin]))
+        bound.value = (1.0 + slack) * target
+        status = _run(phase2)
         if v[key].value is None:
             continue
         cert = make()
