@@ -89,3 +89,28 @@ def test_every_library_figure_pickles_for_its_phone_rendering():
         assert text["drilltutor-layout"] == "phone", name
         seen = float(text["drilltutor-font-px"]) * min(PHONE_COLUMN_PX, w) / w
         assert seen >= BODY_PX, (name, w, text["drilltutor-smallest-text"])
+
+
+@pytest.mark.parametrize("which", ["title", "ylabel"])
+def test_a_wrapped_text_fits_its_place(which):
+    from drilltutor.plots._phone import _length, _wrap_drawn
+
+    fig = _style.new_figure(2.7, width=PHONE_WIDTH)
+    ax = fig.subplots()
+    ax.plot([0, 1], [0, 1])
+    long = r"Shifted Legendre polynomials of the pipe, $k \leq 5$, at the paper's point"
+    text = ax.set_title(long) if which == "title" else ax.set_ylabel(long)
+    fig.draw_without_rendering()
+    box = ax.get_window_extent()
+    avail = 1.05 * (box.width if which == "title" else box.height)
+    assert _length(text) > avail  # too long before
+    _wrap_drawn(text, avail)
+    assert "\n" in text.get_text() and _length(text) <= avail
+    assert text.get_text().replace("\n", " ") == long  # only broken between words
+
+
+def test_a_png_carries_its_text_chunks_after_the_header():
+    size, info = _info(desktop_png(_two_panels()))
+    assert info["drilltutor-layout"] == "desktop"
+    assert float(info["drilltutor-font-px"]) == pytest.approx(12.5 * _style.DPI / 72, rel=1e-3)
+    assert info["drilltutor-smallest-text"]  # a tick label: only there once the figure is drawn

@@ -200,16 +200,28 @@ def _broken(s: str, limit: int) -> str:
     return "\n".join([*lines, line])
 
 
+def _length(text: Text) -> float:
+    """Display pixels a text takes along its direction (a y label reads upwards)."""
+    box = text.get_window_extent()
+    return box.height if abs(text.get_rotation() % 180.0 - 90.0) < 45.0 else box.width
+
+
 def _wrap_drawn(text: Text, avail: float) -> None:
     """Break ``text`` (of a drawn figure) between words until it fits ``avail`` display
-    pixels."""
+    pixels along its direction, or its lines are 8 characters long."""
     s = text.get_text()
     if not s.strip():
         return
-    width = text.get_window_extent().width
-    if width > avail:
-        longest = max(len(line) for line in s.split("\n"))
-        text.set_text(_broken(s.replace("\n", " "), max(8, int(longest * avail / width * 0.95))))
+    length = _length(text)  # a text's extent is laid out again from its string: no draw
+    if length <= avail:
+        return
+    flat = s.replace("\n", " ")
+    limit = max(8, int(max(len(line) for line in s.split("\n")) * avail / length * 0.95))
+    while True:  # the limit falls by at least one character a turn: at most its length
+        text.set_text(_broken(flat, limit))
+        if limit <= 8 or _length(text) <= avail:
+            return
+        limit = max(8, int(0.9 * limit))
 
 
 def _fewer_ticks(ax) -> None:
