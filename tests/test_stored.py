@@ -127,3 +127,55 @@ def test_bad_names_and_files_are_refused(tmp_path):
 def test_operating_points_survive_the_file():
     d = stored._pt(OperatingPoint(7.5, 2e-3, 3.0))
     assert stored._point(json.loads(json.dumps(d))) == OperatingPoint(7.5, 2e-3, 3.0)
+
+
+
+# --- rigs: chapter "Your own drill string" -------------------------------------------------
+
+
+def _assert_same_json(mine, theirs, where="analysis"):
+    """Equal JSON trees: numbers within RTOL, everything else exactly."""
+    if isinstance(theirs, dict):
+        assert sorted(mine) == sorted(theirs), where
+        for k in theirs:
+            if k != "seconds":  # wall time
+                _assert_same_json(mine[k], theirs[k], f"{where}.{k}")
+    elif isinstance(theirs, list):
+        assert len(mine) == len(theirs), where
+        for i, (x, y) in enumerate(zip(mine, theirs, strict=True)):
+            _assert_same_json(x, y, f"{where}[{i}]")
+    elif isinstance(theirs, float) and not isinstance(mine, bool):
+        assert isinstance(mine, (int, float)), where
+        assert math.isclose(mine, theirs, rel_tol=RTOL, abs_tol=1e-12), (where, mine, theirs)
+    else:
+        assert type(mine) is type(theirs) and mine == theirs, (where, mine, theirs)
+
+
+def test_rigs_shallow_analysed_again_gives_the_stored_analysis():
+    from drilltutor import analyze as A
+    from drilltutor.rig import load_rig, shipped_rigs
+
+    R = load_stored(DATA / "rigs.json")
+    assert list(R) == list(shipped_rigs())
+    for name, a in R.items():  # the file's arguments: each rig at its own set point, N = 3
+        assert a.rig == load_rig(name)  # a changed rig file makes the stored one stale
+        assert a.options == A.AnalyzeOptions(N=stored.RIGS_N)
+        assert [q.omega0 for q in a.set_points] == [a.rig.point.omega0]
+        # what the chapter's prose states: stick-slip below the critical speed, bound holds
+        q = a.set_points[0]
+        assert q.omega0 < a.summary.critical["omega0_critical"] and q.attractor["sustained"]
+        assert q.bound_holds and q.bound["bound_H"] > q.attractor["max_H"]
+    # the cheapest rig analysed again, whole (a few seconds), with the same arguments
+    st = R["shallow"]
+    again = A.analyze("shallow", [st.rig.point.omega0], options=st.options)
+    _assert_same_json(again.as_json(), st.as_json())
+
+
+def test_rigs_comparison_catches_a_moved_number():
+    # the comparison above can fail: a moved number is caught
+    a = load_stored(DATA / "rigs.json")["paper"].as_json()
+    b = json.loads(json.dumps(a))
+    b["set_points"][0]["bound"]["bound_H"] *= 1 + 10 * RTOL
+    _assert_same_json(a, json.loads(json.dumps(a)))
+    with pytest.raises(AssertionError):
+        _assert_same_json(b, a)

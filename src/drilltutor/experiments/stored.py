@@ -17,7 +17,9 @@ every shipped file and compares it with the stored values.
   attractor (:func:`drilltutor.sharp.compare_methods`; chapter "Beyond the paper" and the
   paper-vs-drilltutor page);
 * ``bound_sweep``: :func:`drilltutor.sharp.best_bound` and the simulated attractor over the
-  set point (chapter "Beyond the paper").
+  set point (chapter "Beyond the paper");
+* ``rigs``: :func:`drilltutor.analyze.analyze` of every shipped rig at its own set point,
+  ``N = 3`` (chapter "Your own drill string").
 """
 
 from __future__ import annotations
@@ -36,7 +38,7 @@ from ..errors import ParameterError
 from ..operating import PAPER_POINT, OperatingPoint
 
 __all__ = ["TwoSidedData", "BoundSweep", "ENTRIES", "two_sided", "kpki", "methods", "bound_sweep",
-           "compute", "store", "load_stored"]
+           "compute", "store", "load_stored", "rigs"]
 
 FORMAT = 1
 COMMAND = "python -m drilltutor.experiments store"
@@ -212,8 +214,70 @@ def bound_sweep(N: int = 5, gains=None, *, omega0s: Sequence[float] = SWEEP_OMEG
                       tuple(simulated_attractor(q, params=params) for q in points))
 
 
+# --- rigs: chapter "Your own drill string" -------------------------------------------------
+
+#: Legendre order of the chapter "Your own drill string"
+RIGS_N = 3
+
+
+def rigs(N: int = RIGS_N) -> dict[str, Any]:
+    """:func:`drilltutor.analyze.analyze` of every shipped rig at the set point of its file.
+
+    Parameters
+    ----------
+    N
+        Legendre order (:class:`~drilltutor.analyze.AnalyzeOptions`; the other options at
+        their defaults: the best bound, 40 cells, from rest).
+
+    Returns
+    -------
+    dict
+        :class:`~drilltutor.analyze.Analysis` by rig name, in the order of
+        :func:`drilltutor.rig.shipped_rigs`.
+    """
+    from ..analyze import AnalyzeOptions, analyze
+    from ..rig import load_rig, shipped_rigs
+
+    opts = AnalyzeOptions(N=int(N))
+    return {name: analyze(name, [load_rig(name).point.omega0], options=opts)
+            for name in shipped_rigs()}
+
+
+def _rigs_data(result: dict[str, Any]) -> dict:
+    # the documented keys of ``drilltutor analyze --json`` (Analysis.as_json), one per rig
+    return {"analyses": [a.as_json() for a in result.values()]}
+
+
+def _rig_back(d: dict):
+    from ..parameters import FrictionParameters, PhysicalParameters
+    from ..rig import Rig
+
+    phys = PhysicalParameters(**d["physical"], friction=FrictionParameters(**d["friction"]))
+    return Rig(d["name"], d["title"], d["source"], phys, OperatingPoint(**d["point"]),
+               tuple(d["omega0_range"]), d["omega0_count"], d["convention"],
+               tuple(d["assumptions"]))
+
+
+def _analysis_back(d: dict):
+    from ..analyze import Analysis, AnalyzeOptions, RigSummary, SetPointResult
+
+    summary = RigSummary(d["mu_max"], d["kp_delay_bound"], d["delay_robust"], d["spectrum"],
+                         d["theorem1"], d["critical"])
+    points = tuple(SetPointResult(q["omega0"], q["equilibrium"], q["linearised"], q["bound"],
+                                  q["attractor"], q["bound_holds"]) for q in d["set_points"])
+    return Analysis(_rig_back(d["rig"]), AnalyzeOptions(**d["options"]), summary, points,
+                    d["seconds"])
+
+
+def _rigs_from_data(d: dict) -> dict[str, Any]:
+    return {a["rig"]["name"]: _analysis_back(a) for a in d["analyses"]}
+
+
+# --- end of rigs ---------------------------------------------------------------------------
+
+
 ENTRIES = {"two_sided": two_sided, "kpki_map": kpki, "methods": methods,
-           "bound_sweep": bound_sweep}
+           "bound_sweep": bound_sweep, "rigs": rigs}
 
 
 def _point(d: dict) -> OperatingPoint:
@@ -263,6 +327,8 @@ def _map(d: dict, kps, kis):
 
 
 def _to_data(name: str, result) -> dict:
+    if name == "rigs":
+        return _rigs_data(result)
     if name == "kpki_map":
         return {"kps": result.kps.tolist(), "kis": result.kis.tolist(),
                 "true_ok": result.true_ok.tolist(), "mu_fraction": result.mu_fraction,
@@ -284,6 +350,8 @@ def _to_data(name: str, result) -> dict:
 
 
 def _from_data(name: str, d: dict):
+    if name == "rigs":
+        return _rigs_from_data(d)
     if name == "kpki_map":
         from .linear import KpKiMap
 
@@ -316,11 +384,11 @@ def compute(name: str):
     Parameters
     ----------
     name
-        ``"two_sided"``, ``"kpki_map"``, ``"methods"`` or ``"bound_sweep"``.
+        ``"two_sided"``, ``"kpki_map"``, ``"methods"``, ``"bound_sweep"`` or ``"rigs"``.
 
     Returns
     -------
-    TwoSidedData, KpKiMap, MethodsTable or BoundSweep
+    TwoSidedData, KpKiMap, MethodsTable, BoundSweep or dict of Analysis
     """
     if name not in ENTRIES:
         raise ParameterError(f"name must be one of {', '.join(ENTRIES)}, got {name!r}")
@@ -367,9 +435,11 @@ def load_stored(path: str | Path):
 
     Returns
     -------
-    TwoSidedData, KpKiMap, MethodsTable or BoundSweep
+    TwoSidedData, KpKiMap, MethodsTable, BoundSweep or dict of Analysis
         As :func:`compute` returned it when the file was made (``MethodsTable.results`` and
-        ``BestBound.tried``, which hold the solvers' decision variables, are not stored).
+        ``BestBound.tried``, which hold the solvers' decision variables, are not stored; an
+        :class:`~drilltutor.analyze.Analysis` comes back from its ``as_json()`` form: lists
+        for tuples, ``None`` for a non-finite number, no simulated traces).
     """
     doc = json.loads(Path(path).read_text())
     if doc.get("format") != FORMAT or doc.get("name") not in ENTRIES:
