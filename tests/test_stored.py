@@ -127,3 +127,53 @@ def test_bad_names_and_files_are_refused(tmp_path):
 def test_operating_points_survive_the_file():
     d = stored._pt(OperatingPoint(7.5, 2e-3, 3.0))
     assert stored._point(json.loads(json.dumps(d))) == OperatingPoint(7.5, 2e-3, 3.0)
+
+
+# ---------------------------------------------------------------------------- paper_numbers
+def test_paper_numbers_cheap_items_computed_again_give_the_stored_rows():
+    from drilltutor import report
+
+    pn = load_stored(DATA / "paper_numbers.json")
+    assert pn.quick is True and list(pn.items) == list(report.ITEMS)
+    assert {c.key for c in pn.comparisons} == set(report.paper_keys())
+    assert not any(c.error for c in pn.comparisons)
+    # the file's own summary is the one of the rows it holds
+    summary = _doc("paper_numbers")["data"]["summary"]
+    assert report.numbers_json(pn.comparisons)["summary"] == summary
+    again = stored.paper_numbers(names=stored.PAPER_NUMBERS_CHEAP)
+    assert list(again.items) == list(stored.PAPER_NUMBERS_CHEAP)
+    for name, rows in again.items.items():
+        assert stored.paper_numbers_mismatches(pn.items[name], rows, RTOL) == []
+
+
+def test_paper_numbers_mismatches_name_what_moved():
+    from dataclasses import replace
+
+    from drilltutor import report
+
+    rows = report.run_items(["fig:bodeModels"], quick=True, progress=False)["fig:bodeModels"]
+    rows = rows.comparisons
+    assert stored.paper_numbers_mismatches(rows, rows) == []
+    moved = (replace(rows[0], ours=rows[0].ours * (1 + 1e-3)),) + rows[1:]
+    (line,) = stored.paper_numbers_mismatches(rows, moved)
+    assert line.startswith(f"{rows[0].key} (") and "ours" in line
+    worded = (replace(rows[0], reason="other"),) + rows[1:]
+    assert "reason" in stored.paper_numbers_mismatches(rows, worded)[0]
+    assert "keys" in stored.paper_numbers_mismatches(rows, rows[:1])[0]
+
+
+def test_paper_numbers_round_trip_and_failed_items_are_refused(tmp_path, monkeypatch):
+    from drilltutor import report
+
+    small = stored.paper_numbers(names=("tab:normParameters", "fig:bodeModels"))
+    monkeypatch.setitem(stored.ENTRIES, "paper_numbers", lambda: small)
+    assert main(["store", "paper_numbers", "--out", str(tmp_path)]) == 0
+    back = load_stored(tmp_path / "paper_numbers.json")
+    assert back == small and back.comparisons == small.comparisons
+
+    def boom(res):
+        raise ValueError("no")
+
+    monkeypatch.setitem(report.ITEMS, "fig:bodeModels", (boom, report.ITEMS["fig:bodeModels"][1]))
+    with pytest.raises(RuntimeError, match="fig:bodeModels: ValueError: no"):
+        stored.paper_numbers(names=("fig:bodeModels",))

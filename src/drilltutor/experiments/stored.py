@@ -17,12 +17,17 @@ every shipped file and compares it with the stored values.
   attractor (:func:`drilltutor.sharp.compare_methods`; chapter "Beyond the paper" and the
   paper-vs-drilltutor page);
 * ``bound_sweep``: :func:`drilltutor.sharp.best_bound` and the simulated attractor over the
-  set point (chapter "Beyond the paper").
+  set point (chapter "Beyond the paper");
+* ``paper_numbers``: every comparison of :func:`drilltutor.report.paper_numbers` at the quick
+  resolution, item by item (the paper-vs-drilltutor page).  :mod:`drilltutor.report` is a
+  face-level aggregator above this layer: it is imported inside the entry's functions only,
+  so importing :mod:`drilltutor.experiments` never loads it.
 """
 
 from __future__ import annotations
 
 import json
+import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -36,7 +41,8 @@ from ..errors import ParameterError
 from ..operating import PAPER_POINT, OperatingPoint
 
 __all__ = ["TwoSidedData", "BoundSweep", "ENTRIES", "two_sided", "kpki", "methods", "bound_sweep",
-           "compute", "store", "load_stored"]
+           "compute", "store", "load_stored", "PaperNumbers", "paper_numbers",
+           "paper_numbers_mismatches"]
 
 FORMAT = 1
 COMMAND = "python -m drilltutor.experiments store"
@@ -212,8 +218,116 @@ def bound_sweep(N: int = 5, gains=None, *, omega0s: Sequence[float] = SWEEP_OMEG
                       tuple(simulated_attractor(q, params=params) for q in points))
 
 
+# ---------------------------------------------------------------------------- paper_numbers
+#: the items of :data:`drilltutor.report.ITEMS` that take well under a second at the quick
+#: resolution: what the page and ``tests/test_stored.py`` recompute to check the stored file
+PAPER_NUMBERS_CHEAP: tuple[str, ...] = ("tab:normParameters", "fig:bodeModels", "fig:energyLin")
+
+
+@dataclass(frozen=True)
+class PaperNumbers:
+    """:func:`drilltutor.report.paper_numbers`'s comparisons, item by item.
+
+    Attributes
+    ----------
+    quick : bool
+        The resolution they were computed at (:func:`drilltutor.experiments.resolution`).
+    items : dict
+        Item name (a key of :data:`drilltutor.report.ITEMS`, in its order) -> tuple of
+        :class:`~drilltutor.report.PaperComparison`.
+    """
+
+    quick: bool
+    items: dict[str, tuple[Any, ...]]
+
+    @property
+    def comparisons(self) -> list[Any]:
+        """Every row in the order :func:`drilltutor.report.paper_numbers` gives them."""
+        return [c for rows in self.items.values() for c in rows]
+
+
+def paper_numbers(quick: bool = True, names: Sequence[str] | None = None) -> PaperNumbers:
+    """:func:`drilltutor.report.paper_numbers`, kept item by item; a failed item is refused.
+
+    Parameters
+    ----------
+    quick
+        Coarse grids and short runs (the page's resolution).
+    names
+        Items of :data:`drilltutor.report.ITEMS` (default: all).
+
+    Returns
+    -------
+    PaperNumbers
+
+    Raises
+    ------
+    RuntimeError
+        When an item failed: a stored file never freezes an error.
+    """
+    from ..report import run_items  # face level: see the module docstring
+
+    results = run_items(names, quick=quick, progress=False)
+    failed = [f"{n}: {r.error}" for n, r in results.items() if r.error]
+    if failed:
+        raise RuntimeError("paper_numbers items failed, nothing stored: " + "; ".join(failed))
+    return PaperNumbers(bool(quick), {n: r.comparisons for n, r in results.items()})
+
+
+def paper_numbers_mismatches(stored: Sequence[Any], fresh: Sequence[Any],
+                             rtol: float = 1e-4) -> list[str]:
+    """How two lists of :class:`~drilltutor.report.PaperComparison` differ.
+
+    Parameters
+    ----------
+    stored, fresh
+        The rows of one item as stored and as recomputed.
+    rtol
+        Relative tolerance on ``ours`` (the book prints at most four digits); every other field
+        (key, form, printed value, verdict, reason, notes) must be equal.
+
+    Returns
+    -------
+    list of str
+        One line per difference (empty: the same rows).
+    """
+    if [c.key for c in stored] != [c.key for c in fresh]:
+        return [f"keys {[c.key for c in stored]} != {[c.key for c in fresh]}"]
+    out = []
+    for a, b in zip(stored, fresh, strict=True):
+        x, y = a.as_dict(), b.as_dict()
+        u, v = x.pop("ours"), y.pop("ours")
+        if isinstance(u, float) and isinstance(v, float):
+            same = math.isclose(u, v, rel_tol=rtol, abs_tol=1e-12)
+        else:
+            same = u == v
+        if not same:
+            out.append(f"{a.key} ({a.form}): ours {u!r} stored, {v!r} now")
+        out += [f"{a.key} ({a.form}): {k} {x[k]!r} stored, {y[k]!r} now"
+                for k in x if x[k] != y[k]]
+    return out
+
+
+def _paper_numbers_data(result: PaperNumbers) -> dict:
+    from ..report import numbers_json
+
+    rows, start = {}, 0
+    for name, comps in result.items.items():
+        rows[name] = [start, start + len(comps)]
+        start += len(comps)
+    return {"quick": result.quick, "items": rows, **numbers_json(result.comparisons)}
+
+
+def _paper_numbers_from(d: dict) -> PaperNumbers:
+    from ..report import PaperComparison
+
+    comps = [PaperComparison(**r) for r in d["comparisons"]]
+    items = {n: tuple(comps[a:b]) for n, (a, b) in d["items"].items()}
+    return PaperNumbers(bool(d["quick"]), items)
+
+
 ENTRIES = {"two_sided": two_sided, "kpki_map": kpki, "methods": methods,
-           "bound_sweep": bound_sweep}
+           "bound_sweep": bound_sweep, "paper_numbers": paper_numbers}
 
 
 def _point(d: dict) -> OperatingPoint:
@@ -263,6 +377,8 @@ def _map(d: dict, kps, kis):
 
 
 def _to_data(name: str, result) -> dict:
+    if name == "paper_numbers":
+        return _paper_numbers_data(result)
     if name == "kpki_map":
         return {"kps": result.kps.tolist(), "kis": result.kis.tolist(),
                 "true_ok": result.true_ok.tolist(), "mu_fraction": result.mu_fraction,
@@ -284,6 +400,8 @@ def _to_data(name: str, result) -> dict:
 
 
 def _from_data(name: str, d: dict):
+    if name == "paper_numbers":
+        return _paper_numbers_from(d)
     if name == "kpki_map":
         from .linear import KpKiMap
 
