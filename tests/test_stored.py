@@ -127,3 +127,59 @@ def test_bad_names_and_files_are_refused(tmp_path):
 def test_operating_points_survive_the_file():
     d = stored._pt(OperatingPoint(7.5, 2e-3, 3.0))
     assert stored._point(json.loads(json.dumps(d))) == OperatingPoint(7.5, 2e-3, 3.0)
+
+
+# --- pi_design (chapter 11) and necessary_radius (chapter "Beyond the paper") ---------------
+
+def test_pi_design_point_solved_again_gives_the_stored_one():
+    from drilltutor import practical as pr
+
+    pd = load_stored(DATA / "pi_design.json")
+    assert pd.N == 5 and pd.omega0 == PAPER_POINT.omega0 and pd.options == stored.PI_CONFIGS
+    assert all(c.parameter == "ki" and c.values == stored.PI_KIS for c in pd.ki_curves.values())
+    kps = stored.pi_kp_values()
+    assert all(c.parameter == "kp" and c.values == kps for c in pd.kp_curves.values())
+    # one point of the stick-valid kp curve (the chapter itself solves a fixed-tau0 point again)
+    curve = pd.kp_curves["stick"]
+    st = curve.bounds[-1]
+    again = pr.practical_bound(5, OperatingPoint(pd.omega0, curve.values[-1], stored.PI_KI_FOR_KP),
+                               options=pd.options["stick"])
+    assert again.verdict == st.verdict and again.n_solves == st.n_solves
+    assert math.isclose(again.X_bound, st.X_bound, rel_tol=RTOL)
+    assert math.isclose(again.tau0, st.tau0, rel_tol=1e-12)
+    # a finite bound exactly where the verdict certifies one, at the point it names
+    for curves in (pd.ki_curves, pd.kp_curves):
+        for c in curves.values():
+            for v, b in zip(c.values, c.bounds, strict=True):
+                assert (b.verdict == "feasible") == math.isfinite(b.X_bound)
+                assert getattr(b, c.parameter) == v and b.omega0 == pd.omega0
+
+
+def test_pi_design_survives_the_file(tmp_path, monkeypatch):
+    configs = {"paper_tau0": stored.PI_CONFIGS["paper_tau0"]}
+    small = stored.pi_design(kis=(0.5,), kps=(0.0,), configs=configs)
+    monkeypatch.setitem(stored.ENTRIES, "pi_design", lambda: small)
+    back = load_stored(stored.store("pi_design", tmp_path))
+    assert back.options == small.options and (back.N, back.omega0) == (small.N, small.omega0)
+    for mine, theirs in ((back.ki_curves, small.ki_curves), (back.kp_curves, small.kp_curves)):
+        for k, c in theirs.items():
+            b, a = mine[k].bounds[0], c.bounds[0]
+            assert mine[k].values == c.values and mine[k].parameter == c.parameter
+            # NaN (stick_gap of an uncertified bound) compares equal through its JSON text
+            assert json.dumps(a.as_dict()) == json.dumps(b.as_dict())
+            assert a.tau0_trace == b.tau0_trace
+    assert back.ki_curves["paper_tau0"].bounds[0].verdict == "feasible"
+
+
+def test_necessary_radius_from_rest_alone_stays_below_the_stored_one():
+    from drilltutor import mu_max, sharp
+
+    nec = load_stored(DATA / "necessary_radius.json")
+    assert (nec.N, nec.poles, nec.ics) == (5, (), ("rest", "perturbed", "large"))
+    assert math.isclose(nec.tau0, 0.97 * 2 * mu_max(PAPER_POINT), rel_tol=1e-12)
+    assert math.isfinite(nec.rho) and nec.rho > 0
+    # the cheapest slice: the same SDP on the run from rest only (one of the three simulations);
+    # fewer trajectories can only lower the radius (up to the solver's accuracy)
+    rest = sharp.necessary_radius(5, PAPER_POINT, every=stored.NECESSARY_EVERY, ics=("rest",))
+    assert 0 < rest.samples < nec.samples
+    assert rest.rho <= nec.rho * (1 + 1e-3)

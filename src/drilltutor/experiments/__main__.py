@@ -1,7 +1,7 @@
 """``python -m drilltutor.experiments store NAME... [--out DIR]``: write the stored results.
 
-Each NAME (``two_sided``, ``methods``, ``bound_sweep``; see :mod:`.stored`) is computed by the
-library and written to ``DIR/NAME.json`` (default ``book/data``).
+Each NAME (``two_sided``, ``methods``, ``bound_sweep``, ``pi_design``, ...; see :mod:`.stored`)
+is computed by the library and written to ``DIR/NAME.json`` (default ``book/data``).
 """
 
 from __future__ import annotations
