@@ -19,17 +19,20 @@ every shipped file and compares it with the stored values.
 * ``bound_sweep``: :func:`drilltutor.sharp.best_bound` and the simulated attractor over the
   set point (chapter "Beyond the paper");
 * ``rigs``: :func:`drilltutor.analyze.analyze` of every shipped rig at its own set point,
-  ``N = 3`` (chapter "Your own drill string").
+  ``N = 3`` (chapter "Your own drill string");
 * ``paper_numbers``: every comparison of :func:`drilltutor.report.paper_numbers` at the quick
   resolution, item by item (the paper-vs-drilltutor page).  :mod:`drilltutor.report` is a
   face-level aggregator above this layer: it is imported inside the entry's functions only,
-  so importing :mod:`drilltutor.experiments` never loads it.
+  so importing :mod:`drilltutor.experiments` never loads it;
+* ``pi_design``: chapter 11's design curves, Theorem 2's bound along ``ki`` and along ``kp``
+  for three configurations (:func:`drilltutor.practical.bound_curve`, ``N = 5``);
+* ``necessary_radius``: :func:`drilltutor.sharp.necessary_radius` at the paper's point,
+  ``N = 5`` (chapter "Beyond the paper").
 """
 
 from __future__ import annotations
 
 import json
-import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -45,6 +48,7 @@ from ..operating import PAPER_POINT, OperatingPoint
 __all__ = ["TwoSidedData", "BoundSweep", "ENTRIES", "two_sided", "kpki", "methods", "bound_sweep",
            "compute", "store", "load_stored", "rigs", "PaperNumbers", "paper_numbers",
            "paper_numbers_mismatches"]
+__all__ += ["PiDesign", "PI_CONFIGS", "pi_design", "pi_kp_values", "necessary_radius"]
 
 FORMAT = 1
 COMMAND = "python -m drilltutor.experiments store"
@@ -220,178 +224,31 @@ def bound_sweep(N: int = 5, gains=None, *, omega0s: Sequence[float] = SWEEP_OMEG
                       tuple(simulated_attractor(q, params=params) for q in points))
 
 
-# --- rigs: chapter "Your own drill string" -------------------------------------------------
-
-#: Legendre order of the chapter "Your own drill string"
-RIGS_N = 3
-
-
-def rigs(N: int = RIGS_N) -> dict[str, Any]:
-    """:func:`drilltutor.analyze.analyze` of every shipped rig at the set point of its file.
-
-    Parameters
-    ----------
-    N
-        Legendre order (:class:`~drilltutor.analyze.AnalyzeOptions`; the other options at
-        their defaults: the best bound, 40 cells, from rest).
-
-    Returns
-    -------
-    dict
-        :class:`~drilltutor.analyze.Analysis` by rig name, in the order of
-        :func:`drilltutor.rig.shipped_rigs`.
-    """
-    from ..analyze import AnalyzeOptions, analyze
-    from ..rig import load_rig, shipped_rigs
-
-    opts = AnalyzeOptions(N=int(N))
-    return {name: analyze(name, [load_rig(name).point.omega0], options=opts)
-            for name in shipped_rigs()}
-
-
-def _rigs_data(result: dict[str, Any]) -> dict:
-    # the documented keys of ``drilltutor analyze --json`` (Analysis.as_json), one per rig
-    return {"analyses": [a.as_json() for a in result.values()]}
-
-
-def _rig_back(d: dict):
-    from ..parameters import FrictionParameters, PhysicalParameters
-    from ..rig import Rig
-
-    phys = PhysicalParameters(**d["physical"], friction=FrictionParameters(**d["friction"]))
-    return Rig(d["name"], d["title"], d["source"], phys, OperatingPoint(**d["point"]),
-               tuple(d["omega0_range"]), d["omega0_count"], d["convention"],
-               tuple(d["assumptions"]))
-
-
-def _analysis_back(d: dict):
-    from ..analyze import Analysis, AnalyzeOptions, RigSummary, SetPointResult
-
-    summary = RigSummary(d["mu_max"], d["kp_delay_bound"], d["delay_robust"], d["spectrum"],
-                         d["theorem1"], d["critical"])
-    points = tuple(SetPointResult(q["omega0"], q["equilibrium"], q["linearised"], q["bound"],
-                                  q["attractor"], q["bound_holds"]) for q in d["set_points"])
-    return Analysis(_rig_back(d["rig"]), AnalyzeOptions(**d["options"]), summary, points,
-                    d["seconds"])
-
-
-def _rigs_from_data(d: dict) -> dict[str, Any]:
-    return {a["rig"]["name"]: _analysis_back(a) for a in d["analyses"]}
-
-
-# --- end of rigs ---------------------------------------------------------------------------
-
-
-# ---------------------------------------------------------------------------- paper_numbers
-#: the items of :data:`drilltutor.report.ITEMS` that take well under a second at the quick
-#: resolution: what the page and ``tests/test_stored.py`` recompute to check the stored file
-PAPER_NUMBERS_CHEAP: tuple[str, ...] = ("tab:normParameters", "fig:bodeModels", "fig:energyLin")
-
-
-@dataclass(frozen=True)
-class PaperNumbers:
-    """:func:`drilltutor.report.paper_numbers`'s comparisons, item by item.
-
-    Attributes
-    ----------
-    quick : bool
-        The resolution they were computed at (:func:`drilltutor.experiments.resolution`).
-    items : dict
-        Item name (a key of :data:`drilltutor.report.ITEMS`, in its order) -> tuple of
-        :class:`~drilltutor.report.PaperComparison`.
-    """
-
-    quick: bool
-    items: dict[str, tuple[Any, ...]]
-
-    @property
-    def comparisons(self) -> list[Any]:
-        """Every row in the order :func:`drilltutor.report.paper_numbers` gives them."""
-        return [c for rows in self.items.values() for c in rows]
-
-
-def paper_numbers(quick: bool = True, names: Sequence[str] | None = None) -> PaperNumbers:
-    """:func:`drilltutor.report.paper_numbers`, kept item by item; a failed item is refused.
-
-    Parameters
-    ----------
-    quick
-        Coarse grids and short runs (the page's resolution).
-    names
-        Items of :data:`drilltutor.report.ITEMS` (default: all).
-
-    Returns
-    -------
-    PaperNumbers
-
-    Raises
-    ------
-    RuntimeError
-        When an item failed: a stored file never freezes an error.
-    """
-    from ..report import run_items  # face level: see the module docstring
-
-    results = run_items(names, quick=quick, progress=False)
-    failed = [f"{n}: {r.error}" for n, r in results.items() if r.error]
-    if failed:
-        raise RuntimeError("paper_numbers items failed, nothing stored: " + "; ".join(failed))
-    return PaperNumbers(bool(quick), {n: r.comparisons for n, r in results.items()})
-
-
-def paper_numbers_mismatches(stored: Sequence[Any], fresh: Sequence[Any],
-                             rtol: float = 1e-4) -> list[str]:
-    """How two lists of :class:`~drilltutor.report.PaperComparison` differ.
-
-    Parameters
-    ----------
-    stored, fresh
-        The rows of one item as stored and as recomputed.
-    rtol
-        Relative tolerance on ``ours`` (the book prints at most four digits); every other field
-        (key, form, printed value, verdict, reason, notes) must be equal.
-
-    Returns
-    -------
-    list of str
-        One line per difference (empty: the same rows).
-    """
-    if [c.key for c in stored] != [c.key for c in fresh]:
-        return [f"keys {[c.key for c in stored]} != {[c.key for c in fresh]}"]
-    out = []
-    for a, b in zip(stored, fresh, strict=True):
-        x, y = a.as_dict(), b.as_dict()
-        u, v = x.pop("ours"), y.pop("ours")
-        if isinstance(u, float) and isinstance(v, float):
-            same = math.isclose(u, v, rel_tol=rtol, abs_tol=1e-12)
-        else:
-            same = u == v
-        if not same:
-            out.append(f"{a.key} ({a.form}): ours {u!r} stored, {v!r} now")
-        out += [f"{a.key} ({a.form}): {k} {x[k]!r} stored, {y[k]!r} now"
-                for k in x if x[k] != y[k]]
-    return out
-
-
-def _paper_numbers_data(result: PaperNumbers) -> dict:
-    from ..report import numbers_json
-
-    rows, start = {}, 0
-    for name, comps in result.items.items():
-        rows[name] = [start, start + len(comps)]
-        start += len(comps)
-    return {"quick": result.quick, "items": rows, **numbers_json(result.comparisons)}
-
-
-def _paper_numbers_from(d: dict) -> PaperNumbers:
-    from ..report import PaperComparison
-
-    comps = [PaperComparison(**r) for r in d["comparisons"]]
-    items = {n: tuple(comps[a:b]) for n, (a, b) in d["items"].items()}
-    return PaperNumbers(bool(d["quick"]), items)
-
+# the entries added for issue 21 live in their own modules (one topic each); their constants
+# are re-exported here, where the other entries' are
+from ._stored_design import _CODECS  # noqa: E402
+from ._stored_design import NECESSARY_EVERY as NECESSARY_EVERY  # noqa: E402
+from ._stored_design import PI_CONFIGS as PI_CONFIGS  # noqa: E402
+from ._stored_design import PI_KI_FOR_KP as PI_KI_FOR_KP  # noqa: E402
+from ._stored_design import PI_KIS as PI_KIS  # noqa: E402
+from ._stored_design import PI_KP_FOR_KI as PI_KP_FOR_KI  # noqa: E402
+from ._stored_design import PI_KP_POINTS as PI_KP_POINTS  # noqa: E402
+from ._stored_design import PiDesign as PiDesign  # noqa: E402
+from ._stored_design import necessary_radius as necessary_radius  # noqa: E402
+from ._stored_design import pi_design as pi_design  # noqa: E402
+from ._stored_design import pi_kp_values as pi_kp_values  # noqa: E402
+from ._stored_numbers import PAPER_NUMBERS_CHEAP as PAPER_NUMBERS_CHEAP  # noqa: E402
+from ._stored_numbers import PaperNumbers as PaperNumbers  # noqa: E402
+from ._stored_numbers import _paper_numbers_data, _paper_numbers_from  # noqa: E402
+from ._stored_numbers import paper_numbers as paper_numbers  # noqa: E402
+from ._stored_numbers import paper_numbers_mismatches as paper_numbers_mismatches  # noqa: E402
+from ._stored_rigs import RIGS_N as RIGS_N  # noqa: E402
+from ._stored_rigs import _rigs_data, _rigs_from_data  # noqa: E402
+from ._stored_rigs import rigs as rigs  # noqa: E402
 
 ENTRIES = {"two_sided": two_sided, "kpki_map": kpki, "methods": methods,
            "bound_sweep": bound_sweep, "rigs": rigs, "paper_numbers": paper_numbers}
+ENTRIES.update(pi_design=pi_design, necessary_radius=necessary_radius)
 
 
 def _point(d: dict) -> OperatingPoint:
@@ -441,6 +298,8 @@ def _map(d: dict, kps, kis):
 
 
 def _to_data(name: str, result) -> dict:
+    if name in _CODECS:
+        return _CODECS[name][0](result)
     if name == "rigs":
         return _rigs_data(result)
     if name == "paper_numbers":
@@ -466,6 +325,8 @@ def _to_data(name: str, result) -> dict:
 
 
 def _from_data(name: str, d: dict):
+    if name in _CODECS:
+        return _CODECS[name][1](d)
     if name == "rigs":
         return _rigs_from_data(d)
     if name == "paper_numbers":
@@ -502,11 +363,14 @@ def compute(name: str):
     Parameters
     ----------
     name
-        ``"two_sided"``, ``"kpki_map"``, ``"methods"``, ``"bound_sweep"`` or ``"rigs"``.
+        ``"two_sided"``, ``"kpki_map"``, ``"methods"``, ``"bound_sweep"``, ``"rigs"``,
+        ``"paper_numbers"``, ``"pi_design"`` or ``"necessary_radius"``.
 
     Returns
     -------
-    TwoSidedData, KpKiMap, MethodsTable, BoundSweep or dict of Analysis
+    object
+        The entry's result: TwoSidedData, KpKiMap, MethodsTable, BoundSweep, a dict of
+        Analysis, PaperNumbers, PiDesign or NecessaryBound.
     """
     if name not in ENTRIES:
         raise ParameterError(f"name must be one of {', '.join(ENTRIES)}, got {name!r}")
@@ -553,9 +417,10 @@ def load_stored(path: str | Path):
 
     Returns
     -------
-    TwoSidedData, KpKiMap, MethodsTable, BoundSweep or dict of Analysis
-        As :func:`compute` returned it when the file was made (``MethodsTable.results`` and
-        ``BestBound.tried``, which hold the solvers' decision variables, are not stored; an
+    object
+        As :func:`compute` returned it when the file was made (``MethodsTable.results``,
+        ``BestBound.tried`` and ``PracticalBound.variables``, which hold the solvers'
+        decision variables, are not stored; an
         :class:`~drilltutor.analyze.Analysis` comes back from its ``as_json()`` form: lists
         for tuples, ``None`` for a non-finite number, no simulated traces).
     """
