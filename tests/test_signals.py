@@ -19,6 +19,14 @@ from drilltutor.cli import reproduce as rp
 WAIT = 900.0  # the most a marker may take on a loaded machine (a failure, not a fallthrough)
 
 
+def _as_from_a_terminal() -> None:
+    """Popen's ``preexec_fn``: the child starts with Ctrl-C at its default, as a shell's
+    foreground command does.  A disposition of "ignored" is inherited through ``exec`` and the
+    program rightly keeps it (POSIX; ``nohup``, a background job): a child of a test process
+    that some earlier test left ignoring SIGINT would then never see the signal sent here."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _children(pid: int) -> list[int]:
     out = []
     for d in Path("/proc").iterdir():
@@ -52,7 +60,8 @@ def _start(out: Path, workers: str) -> subprocess.Popen:
     return subprocess.Popen(
         [sys.executable, "-m", "drilltutor", "reproduce", str(out), "--quick", "--no-progress",
          "--workers", workers, "--only", "tab:alpha,fig:kpki"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+        preexec_fn=_as_from_a_terminal)
 
 
 def _partial(out: Path) -> bool:
@@ -102,7 +111,8 @@ def test_sigterm_of_a_computing_simulation(tmp_path):
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
     proc = subprocess.Popen([sys.executable, "-m", "drilltutor", "simulate", "--t-end", "2e4",
                              "--cells", "200", "--scheme", "paper"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                            preexec_fn=_as_from_a_terminal)
 
     def busy():
         stat = Path(f"/proc/{proc.pid}/stat").read_text().rsplit(")", 1)[1].split()
@@ -144,7 +154,8 @@ def signal_during_import(tmp_path: Path, module: str, argv: list[str], sig: int,
                DT_BLOCK_IMPORT=module, DT_BLOCK_MARKER=str(marker))
     launcher = launcher or [sys.executable, "-m", "drilltutor"]
     proc = subprocess.Popen([*launcher, *argv], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, env=env)
+                            stderr=subprocess.PIPE, text=True, env=env,
+                            preexec_fn=_as_from_a_terminal)
     try:
         _wait_for(lambda: marker.exists() or proc.poll() is not None, f"the import of {module}")
         assert proc.poll() is None, proc.communicate()
@@ -192,7 +203,8 @@ def test_a_library_import_keeps_python_s_ctrl_c(tmp_path):
                DT_BLOCK_IMPORT="numpy", DT_BLOCK_MARKER=str(marker))
     code = "try:\n import drilltutor\nexcept KeyboardInterrupt:\n print('caught')\n"
     proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, env=env)
+                            stderr=subprocess.PIPE, text=True, env=env,
+                            preexec_fn=_as_from_a_terminal)
     _wait_for(lambda: marker.exists() or proc.poll() is not None, "the import of numpy")
     proc.send_signal(signal.SIGINT)
     out, err = proc.communicate(timeout=WAIT)
@@ -213,3 +225,15 @@ def test_not_launched_as_cli(argv):
     from drilltutor._startup import launched_as_cli
 
     assert not launched_as_cli(["python", *argv])
+
+
+def test_a_test_process_ignoring_ctrl_c_does_not_hide_it_from_the_program(tmp_path):
+    """The children above start with Ctrl-C at its default even when this process ignores it
+    (as one test's leftover once did: the run below then waited for the blocker's 600 s)."""
+    old = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        got, out, err = signal_during_import(tmp_path, "clarabel", ["stability", "--N", "0"],
+                                             signal.SIGINT)
+    finally:
+        signal.signal(signal.SIGINT, old)
+    assert (got, err.strip().splitlines(), out) == (130, ["drilltutor stability: interrupted"], "")
