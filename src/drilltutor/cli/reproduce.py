@@ -428,15 +428,68 @@ def _ignore_sigint() -> None:
     tqdm.set_lock(threading.RLock())
 
 
+def _pool(workers: int):
+    """A spawn-context process pool whose workers start whole before a signal is handled.
+
+    The pool starts a worker when an item is submitted, in the main thread.  A Ctrl-C or
+    SIGTERM handled in the middle of that start (seen under load) leaves a child the pool
+    never registered (it is not ended with the others) and that never got its start-up data:
+    it prints a traceback ("EOFError: Ran out of input") after the program's one line.  Here
+    the two signals are held while a worker starts and is registered, and handled right after;
+    the child itself starts with its signals as usual."""
+    import multiprocessing
+    import signal
+    import threading
+    from concurrent.futures import ProcessPoolExecutor
+
+    class Pool(ProcessPoolExecutor):
+        def _spawn_process(self):  # CPython's one place that starts and registers a worker
+            if threading.current_thread() is not threading.main_thread():
+                return super()._spawn_process()
+            held: list[int] = []
+            old = {sig: signal.signal(sig, lambda signum, frame: held.append(signum))
+                   for sig in (signal.SIGINT, signal.SIGTERM)}
+            try:
+                super()._spawn_process()
+            finally:
+                for sig, handler in old.items():
+                    signal.signal(sig, handler)
+                for sig in held[:1]:  # the first one decides, as it would have
+                    signal.raise_signal(sig)
+
+    # spawn, not fork: a forked child of a process that has run Clarabel can deadlock
+    return Pool(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
+                initializer=_ignore_sigint)
+
+
 def _stop_pool(executor) -> None:
     """Cancel pending items and end the workers now (after Ctrl-C)."""
     procs = list((getattr(executor, "_processes", None) or {}).values())
-    executor.shutdown(wait=False, cancel_futures=True)
+    # the workers end first: a worker still reading its start-up data when the pool closes
+    # its queues fails on their vanished semaphores and prints a traceback (seen under load)
     for proc in procs:
         proc.terminate()
     for proc in procs:
         proc.join(timeout=5)
+    executor.shutdown(wait=False, cancel_futures=True)
     executor.shutdown(wait=True)  # the pool notices its dead workers and releases its locks
+    _forget_wakeup(executor)
+
+
+def _forget_wakeup(executor) -> None:
+    """Drop a stopped pool's entry from the registry CPython wakes at interpreter exit.
+
+    Python 3.11's ``concurrent.futures.process._python_exit`` writes to the wake-up pipe of
+    every manager thread still registered, without checking that the pipe is closed (3.12
+    checks).  The manager of a pool stopped here has closed it, and while a reference cycle
+    keeps that thread alive the write fails at exit: "Exception ignored in threading ...
+    OSError: Bad file descriptor" after the one line, seen under load."""
+    from concurrent.futures import process
+
+    thread = getattr(executor, "_executor_manager_thread", None)
+    registry = getattr(process, "_threads_wakeups", None)
+    if thread is not None and registry is not None and not thread.is_alive():
+        registry.pop(thread, None)
 
 
 def _run(args: argparse.Namespace) -> dict:
@@ -460,13 +513,7 @@ def _run(args: argparse.Namespace) -> dict:
         return _finish(result)
     executor = None
     if args.workers > 1:
-        import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor
-
-        # spawn, not fork: a forked child of a process that has run Clarabel can deadlock
-        ctx = multiprocessing.get_context("spawn")
-        executor = ProcessPoolExecutor(max_workers=args.workers, mp_context=ctx,
-                                       initializer=_ignore_sigint)
+        executor = _pool(args.workers)
     try:
         result = reproduce(args.outdir, quick=args.quick, only=only,
                            progress=not args.no_progress, executor=executor)
