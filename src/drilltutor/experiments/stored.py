@@ -226,7 +226,7 @@ def bound_sweep(N: int = 5, gains=None, *, omega0s: Sequence[float] = SWEEP_OMEG
 
 # the entries added for issue 21 live in their own modules (one topic each); their constants
 # are re-exported here, where the other entries' are
-from ._stored_design import _CODECS  # noqa: E402
+from ._stored_design import _CODECS as _DESIGN_CODECS  # noqa: E402
 from ._stored_design import NECESSARY_EVERY as NECESSARY_EVERY  # noqa: E402
 from ._stored_design import PI_CONFIGS as PI_CONFIGS  # noqa: E402
 from ._stored_design import PI_KI_FOR_KP as PI_KI_FOR_KP  # noqa: E402
@@ -249,6 +249,9 @@ from ._stored_rigs import rigs as rigs  # noqa: E402
 ENTRIES = {"two_sided": two_sided, "kpki_map": kpki, "methods": methods,
            "bound_sweep": bound_sweep, "rigs": rigs, "paper_numbers": paper_numbers}
 ENTRIES.update(pi_design=pi_design, necessary_radius=necessary_radius)
+#: the entries kept in their own modules: name -> (to JSON data, back from it)
+_CODECS = {"rigs": (_rigs_data, _rigs_from_data),
+           "paper_numbers": (_paper_numbers_data, _paper_numbers_from), **_DESIGN_CODECS}
 
 
 def _point(d: dict) -> OperatingPoint:
@@ -300,10 +303,6 @@ def _map(d: dict, kps, kis):
 def _to_data(name: str, result) -> dict:
     if name in _CODECS:
         return _CODECS[name][0](result)
-    if name == "rigs":
-        return _rigs_data(result)
-    if name == "paper_numbers":
-        return _paper_numbers_data(result)
     if name == "kpki_map":
         return {"kps": result.kps.tolist(), "kis": result.kis.tolist(),
                 "true_ok": result.true_ok.tolist(), "mu_fraction": result.mu_fraction,
@@ -327,10 +326,6 @@ def _to_data(name: str, result) -> dict:
 def _from_data(name: str, d: dict):
     if name in _CODECS:
         return _CODECS[name][1](d)
-    if name == "rigs":
-        return _rigs_from_data(d)
-    if name == "paper_numbers":
-        return _paper_numbers_from(d)
     if name == "kpki_map":
         from .linear import KpKiMap
 
