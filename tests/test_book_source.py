@@ -71,3 +71,26 @@ def test_every_role_and_directive_renders_in_jupyterlab(rel):
     nb = json.loads((ROOT / rel).read_text())
     problems, _ = source_problems(nb)
     assert not problems, f"{rel}:\n  " + "\n  ".join(problems)
+
+
+#: a directive's opening fence: three or more backticks, then ``{name}`` and its argument
+FENCE = re.compile(r"^[ \t]*(`{3,})\{[\w:-]+\}(.*)$", re.M)
+
+
+def fences_with_backticks(nb: dict) -> list[str]:
+    """Directive fences whose argument holds a backtick: CommonMark forbids a backtick in a
+    backtick fence's info string, so JupyterLab shows the whole directive as raw text."""
+    return [m.group(0).strip()[:80] for c in nb["cells"] if c["cell_type"] == "markdown"
+            for m in FENCE.finditer("".join(c["source"])) if "`" in m.group(2)]
+
+
+def test_the_fence_check_finds_a_backtick_in_a_caption():
+    nb = {"cells": [{"cell_type": "markdown", "source": ["```{table} From `analyze`.\n", "```\n"]},
+                    {"cell_type": "markdown", "source": ["```{table} From analyze.\n", "```\n"]}]}
+    assert fences_with_backticks(nb) == ["```{table} From `analyze`."]
+
+
+@pytest.mark.parametrize("rel", NOTEBOOKS)
+def test_no_directive_argument_holds_a_backtick(rel):
+    nb = json.loads((ROOT / rel).read_text())
+    assert fences_with_backticks(nb) == []
