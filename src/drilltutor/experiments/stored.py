@@ -47,8 +47,8 @@ from ..operating import PAPER_POINT, OperatingPoint
 
 __all__ = ["TwoSidedData", "BoundSweep", "ENTRIES", "two_sided", "kpki", "methods", "bound_sweep",
            "compute", "store", "load_stored", "rigs", "PaperNumbers", "paper_numbers",
-           "paper_numbers_mismatches"]
-__all__ += ["PiDesign", "PI_CONFIGS", "pi_design", "pi_kp_values", "necessary_radius"]
+           "paper_numbers_mismatches", "PiDesign", "PI_CONFIGS", "pi_design", "pi_kp_values",
+           "necessary_radius"]
 
 FORMAT = 1
 COMMAND = "python -m drilltutor.experiments store"
@@ -247,8 +247,8 @@ from ._stored_rigs import _rigs_data, _rigs_from_data  # noqa: E402
 from ._stored_rigs import rigs as rigs  # noqa: E402
 
 ENTRIES = {"two_sided": two_sided, "kpki_map": kpki, "methods": methods,
-           "bound_sweep": bound_sweep, "rigs": rigs, "paper_numbers": paper_numbers}
-ENTRIES.update(pi_design=pi_design, necessary_radius=necessary_radius)
+           "bound_sweep": bound_sweep, "rigs": rigs, "paper_numbers": paper_numbers,
+           "pi_design": pi_design, "necessary_radius": necessary_radius}
 #: the entries kept in their own modules: name -> (to JSON data, back from it)
 _CODECS = {"rigs": (_rigs_data, _rigs_from_data),
            "paper_numbers": (_paper_numbers_data, _paper_numbers_from), **_DESIGN_CODECS}
